@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+file(GLOB RHAP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(rhap_cli ${RHAP_APP_SOURCES})
+set_target_properties(rhap_cli PROPERTIES OUTPUT_NAME rhap RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(rhap_cli PRIVATE rhap rhap_baselines rhap_options CLI11::CLI11
+                                       nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+install(TARGETS rhap_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,21 @@
+#pragma once
+// Every subcommand registers itself on the root CLI11 app; main() dispatches and maps errors to
+// exit codes: 0 success, 2 bad input (rhap::Error, CLI parse errors), 1 internal failure.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rhap::cli {
+
+// Registers a subcommand; the returned callback runs it (after parsing) and returns an exit code.
+using Runner = std::function<int()>;
+struct Command {
+  CLI::App* app;
+  Runner run;
+};
+
+Command add_edt(CLI::App& root);
+Command add_field(CLI::App& root);
+Command add_bench(CLI::App& root);
+Command add_demo(CLI::App& root);
+
+}  // namespace rhap::cli

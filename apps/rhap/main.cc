@@ -1,0 +1,36 @@
+// rhap: predictive whole-body motion planning among people — command-line entry point.
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "commands.h"
+#include "rhap/core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App root{"rhap — predictive whole-body motion planning among people"};
+  root.require_subcommand(1);
+  std::vector<rhap::cli::Command> commands = {
+      rhap::cli::add_demo(root),
+      rhap::cli::add_edt(root),
+      rhap::cli::add_field(root),
+      rhap::cli::add_bench(root),
+  };
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = root.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& c : commands) {
+      if (c.app->parsed()) return c.run();
+    }
+    return 2;
+  } catch (const rhap::Error& e) {
+    std::cerr << "rhap: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rhap: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,24 @@
+# One library, one folder per module under rhap/ (see DESIGN.md). New .cc files are picked up.
+file(GLOB_RECURSE RHAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rhap/*.cc)
+add_library(rhap ${RHAP_SOURCES})
+add_library(rhap::rhap ALIAS rhap)
+target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rhap PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+                           PRIVATE $<BUILD_INTERFACE:rhap_options> yaml-cpp opencv_core
+                                   opencv_imgproc opencv_imgcodecs)
+set_target_properties(rhap PROPERTIES EXPORT_NAME rhap POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS rhap EXPORT rhapTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY rhap/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rhap FILES_MATCHING PATTERN "*.h")
+install(EXPORT rhapTargets NAMESPACE rhap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rhap)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rhapConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/rhapConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rhap)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rhapConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rhapConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rhapConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rhap)

@@ -1,0 +1,354 @@
+#include "rhap/distance/edt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "rhap/core/error.h"
+#include "rhap/core/parallel.h"
+
+// Pass order: the exact EDT is separable and the axes may be processed in any order. The first
+// pass is a linear two-sided scan along the LAST (slowest, most strided) axis, done as forward and
+// backward sweeps over whole contiguous planes in cache-sized chunks: every inner loop is a
+// branch-free SIMD loop over adjacent x, and no strided line is ever gathered for it. The
+// remaining axes are lower-envelope passes: axis 0 runs in place on contiguous rows; in 3-D
+// axis 1 runs on tiles of kTile adjacent x columns of one z-slice (gathered into a contiguous
+// buffer and scattered back), and both run slice by slice while the slice is in L2.
+
+namespace rhap::distance {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// x columns gathered together for the strided axis-1 envelope (16 floats = one cache line).
+constexpr int64_t kTile = 16;
+// Target size in bytes of one chunk of the first-pass scan (forward results re-read from L2).
+constexpr int64_t kScanChunkBytes = 256 * 1024;
+
+// Per-thread buffers for the lower envelope of one line of up to n sites.
+struct LineScratch {
+  explicit LineScratch(int64_t n)
+      : v(n), f(n), g(n), a(n), b(n), occ(n), tile(n * kTile), tile_occ(n * kTile) {}
+  std::vector<int32_t> v;   // sites of the parabolas in the envelope
+  std::vector<double> f;    // f(v)
+  std::vector<double> g;    // f(v) + w²v²
+  std::vector<float> a;     // signed distance: line of d² to occupied
+  std::vector<float> b;     // signed distance: line of d² to free
+  std::vector<uint8_t> occ;       // signed distance: occupancy of a gathered line
+  std::vector<float> tile;        // kTile gathered columns, one after the other
+  std::vector<uint8_t> tile_occ;  // their occupancy
+};
+
+// d(q) = min_p w²(q − p)² + f(p) over sites p with finite f(p), +inf when there is none, in place
+// (f is read completely before d is written). Felzenszwalb–Huttenlocher with g(p) = f(p) + w²p²:
+// the top parabola v_k is dropped for q when (g_q − g_k)(v_k − v_{k−1}) ≤ (g_k − g_{k−1})(q − v_k),
+// i.e. the intersection s(v_k, q) = (g_q − g_k) / (2w²(q − v_k)) is not right of s(v_{k−1}, v_k);
+// with integer f and w = 1 every product is an exact integer in double, so the result is exact.
+void envelope(float* line, int64_t n, double w2, LineScratch& s) {
+  int32_t* v = s.v.data();
+  double* fv = s.f.data();
+  double* g = s.g.data();
+  int64_t k = -1;
+  for (int64_t q = 0; q < n; ++q) {
+    const float fq = line[q];
+    if (!(fq < kInf)) continue;  // a site with no target contributes no parabola
+    const double dq = static_cast<double>(q);
+    const double gq = static_cast<double>(fq) + w2 * dq * dq;
+    while (k >= 1 && (gq - g[k]) * static_cast<double>(v[k] - v[k - 1]) <=
+                         (g[k] - g[k - 1]) * static_cast<double>(q - v[k])) {
+      --k;
+    }
+    ++k;
+    v[k] = static_cast<int32_t>(q);
+    fv[k] = fq;
+    g[k] = gq;
+  }
+  if (k < 0) {
+    std::fill(line, line + n, kInf);
+    return;
+  }
+  // Parabola j is the minimum for q in [⌈s(v_{j−1}, v_j)⌉, ⌈s(v_j, v_{j+1})⌉).
+  int64_t q = 0;
+  const double inv_2w2 = 0.5 / w2;
+  for (int64_t j = 0; j <= k; ++j) {
+    int64_t end = n;
+    if (j < k) {
+      const double sj = (g[j + 1] - g[j]) * inv_2w2 / static_cast<double>(v[j + 1] - v[j]);
+      const double c = std::ceil(sj);
+      end = c <= static_cast<double>(q) ? q : (c >= static_cast<double>(n) ? n : int64_t(c));
+    }
+    const double vj = v[j];
+    const double fj = fv[j];
+    for (; q < end; ++q) {
+      const double d = static_cast<double>(q) - vj;
+      line[q] = static_cast<float>(w2 * d * d + fj);
+    }
+  }
+}
+
+// Signed-distance line: h holds d² to the nearest voxel of the opposite state (d² to occupied on
+// free voxels, d² to free on occupied ones); runs the envelope for both states and keeps for each
+// voxel the one it needs. A line with only one state needs one envelope.
+void signed_envelope(float* h, const uint8_t* occ, int64_t n, double w2, LineScratch& s) {
+  int64_t n_occ = 0;
+  for (int64_t q = 0; q < n; ++q) n_occ += occ[q] != 0;
+  if (n_occ == 0 || n_occ == n) {
+    envelope(h, n, w2, s);  // every voxel measures to the same (other) state
+    return;
+  }
+  float* a = s.a.data();
+  float* b = s.b.data();
+  for (int64_t q = 0; q < n; ++q) {
+    const bool o = occ[q] != 0;
+    a[q] = o ? 0.0f : h[q];
+    b[q] = o ? h[q] : 0.0f;
+  }
+  envelope(a, n, w2, s);
+  envelope(b, n, w2, s);
+  for (int64_t q = 0; q < n; ++q) h[q] = occ[q] != 0 ? b[q] : a[q];
+}
+
+// First pass along the last axis (length nl, stride `plane`): h = w²·k² with k the distance in
+// voxels along the line to the nearest target (kSigned: to the nearest voxel of the other state),
+// +inf when the line has none. Counts are exact floats; inf + 1 stays inf.
+enum class ScanMode { kToOccupied, kToFree, kSigned };
+
+template <ScanMode kMode>
+void scan_last_axis(const uint8_t* occ, float* out, int64_t plane, int64_t nl, double w2) {
+  int64_t chunk = kScanChunkBytes / (static_cast<int64_t>(sizeof(float)) * nl);
+  chunk = std::max<int64_t>(64, chunk / kTile * kTile);
+  chunk = std::min(chunk, plane);
+  const int64_t n_chunks = (plane + chunk - 1) / chunk;
+#pragma omp parallel
+  {
+    std::vector<float> to_occ(chunk), to_free(chunk);
+#pragma omp for schedule(static)
+    for (int64_t ci = 0; ci < n_chunks; ++ci) {
+      const int64_t c0 = ci * chunk;
+      const int64_t len = std::min(chunk, plane - c0);
+      float* co = to_occ.data();
+      float* cf = to_free.data();
+      std::fill(co, co + len, kInf);
+      std::fill(cf, cf + len, kInf);
+      for (int64_t z = 0; z < nl; ++z) {
+        const uint8_t* o = occ + z * plane + c0;
+        float* h = out + z * plane + c0;
+        for (int64_t c = 0; c < len; ++c) {
+          const bool occupied = o[c] != 0;
+          if constexpr (kMode == ScanMode::kToOccupied) {
+            co[c] = occupied ? 0.0f : co[c] + 1.0f;
+            h[c] = co[c];
+          } else if constexpr (kMode == ScanMode::kToFree) {
+            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
+            h[c] = cf[c];
+          } else {
+            co[c] = occupied ? 0.0f : co[c] + 1.0f;
+            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
+            h[c] = occupied ? cf[c] : co[c];
+          }
+        }
+      }
+      std::fill(co, co + len, kInf);
+      std::fill(cf, cf + len, kInf);
+      for (int64_t z = nl - 1; z >= 0; --z) {
+        const uint8_t* o = occ + z * plane + c0;
+        float* h = out + z * plane + c0;
+        for (int64_t c = 0; c < len; ++c) {
+          const bool occupied = o[c] != 0;
+          float k;
+          if constexpr (kMode == ScanMode::kToOccupied) {
+            co[c] = occupied ? 0.0f : co[c] + 1.0f;
+            k = co[c];
+          } else if constexpr (kMode == ScanMode::kToFree) {
+            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
+            k = cf[c];
+          } else {
+            co[c] = occupied ? 0.0f : co[c] + 1.0f;
+            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
+            k = occupied ? cf[c] : co[c];
+          }
+          const double d = std::min(h[c], k);
+          h[c] = static_cast<float>(w2 * d * d);
+        }
+      }
+    }
+  }
+}
+
+// Envelope along axis 1 of one z-slice (nx × ny, row stride nx), kTile x columns at a time.
+void axis1_tile(float* slice, const uint8_t* occ_slice, int64_t nx, int64_t ny, int64_t x0,
+                double w2, bool is_signed, LineScratch& s) {
+  const int64_t bw = std::min(kTile, nx - x0);
+  float* t = s.tile.data();
+  uint8_t* to = s.tile_occ.data();
+  for (int64_t y = 0; y < ny; ++y) {
+    const float* row = slice + y * nx + x0;
+    for (int64_t b = 0; b < bw; ++b) t[b * ny + y] = row[b];
+  }
+  if (is_signed) {
+    for (int64_t y = 0; y < ny; ++y) {
+      const uint8_t* row = occ_slice + y * nx + x0;
+      for (int64_t b = 0; b < bw; ++b) to[b * ny + y] = row[b];
+    }
+    for (int64_t b = 0; b < bw; ++b) signed_envelope(t + b * ny, to + b * ny, ny, w2, s);
+  } else {
+    for (int64_t b = 0; b < bw; ++b) envelope(t + b * ny, ny, w2, s);
+  }
+  for (int64_t y = 0; y < ny; ++y) {
+    float* row = slice + y * nx + x0;
+    for (int64_t b = 0; b < bw; ++b) row[b] = t[b * ny + y];
+  }
+}
+
+// Envelope along axis 0 of one contiguous row; for the signed field also the final
+// sdf = √d²_occ − √d²_free (the row then holds √h on free voxels and −√h on occupied ones).
+void axis0_row(float* row, const uint8_t* occ_row, int64_t nx, double w2, bool is_signed,
+               LineScratch& s) {
+  if (!is_signed) {
+    if (nx > 1) envelope(row, nx, w2, s);
+    return;
+  }
+  if (nx > 1) signed_envelope(row, occ_row, nx, w2, s);
+  for (int64_t x = 0; x < nx; ++x) {
+    const float r = std::sqrt(row[x]);
+    row[x] = occ_row[x] != 0 ? -r : r;
+  }
+}
+
+template <int D>
+void prepare_out(const grid::OccupancyGrid<D>& occupancy, grid::Grid<float, D>* out,
+                 const char* where) {
+  check(out != nullptr, where, "output grid pointer is null");
+  check(!occupancy.empty(), where, "occupancy grid is empty (default-constructed)");
+  occupancy.geometry().validate(where);
+  for (int a = 0; a < D; ++a) {
+    check(occupancy.size()[a] < (int64_t{1} << 31), where,
+          "axis " + std::to_string(a) + " has more than 2^31 voxels");
+  }
+  if (!(out->geometry() == occupancy.geometry()) || out->count() != occupancy.count()) {
+    *out = grid::Grid<float, D>(occupancy.geometry());
+  }
+}
+
+// Runs the whole transform; `mode` selects the target (or the signed field).
+template <int D>
+void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode,
+               grid::Grid<float, D>* out) {
+  static_assert(D == 2 || D == 3, "EDT is instantiated for 2-D and 3-D grids");
+  const grid::GridGeometry<D>& geo = occupancy.geometry();
+  const Vec<D> w = geo.voxel_size_m;
+  const int64_t nx = geo.size[0];
+  const int64_t ny = geo.size[1];
+  const int64_t nl = geo.size[D - 1];
+  const int64_t plane = geo.count() / nl;
+  const uint8_t* occ = occupancy.data();
+  float* h = out->data();
+  const double w2_last = w[D - 1] * w[D - 1];
+  switch (mode) {
+    case ScanMode::kToOccupied:
+      scan_last_axis<ScanMode::kToOccupied>(occ, h, plane, nl, w2_last);
+      break;
+    case ScanMode::kToFree:
+      scan_last_axis<ScanMode::kToFree>(occ, h, plane, nl, w2_last);
+      break;
+    case ScanMode::kSigned:
+      scan_last_axis<ScanMode::kSigned>(occ, h, plane, nl, w2_last);
+      break;
+  }
+  const bool is_signed = mode == ScanMode::kSigned;
+  const double w2x = w[0] * w[0];
+  const int64_t max_n = geo.size.maxCoeff();
+  if constexpr (D == 2) {
+#pragma omp parallel
+    {
+      LineScratch s(max_n);
+#pragma omp for schedule(static)
+      for (int64_t y = 0; y < ny; ++y) axis0_row(h + y * nx, occ + y * nx, nx, w2x, is_signed, s);
+    }
+  } else {
+    const double w2y = w[1] * w[1];
+    const int64_t nz = geo.size[2];
+    const int64_t slice = nx * ny;
+    const int64_t n_tiles = (nx + kTile - 1) / kTile;
+    if (nz >= 4 * num_threads()) {
+      // Enough slices: both passes slice by slice while the slice is in cache.
+#pragma omp parallel
+      {
+        LineScratch s(max_n);
+#pragma omp for schedule(static)
+        for (int64_t z = 0; z < nz; ++z) {
+          float* hs = h + z * slice;
+          const uint8_t* os = occ + z * slice;
+          if (ny > 1) {
+            for (int64_t t = 0; t < n_tiles; ++t) {
+              axis1_tile(hs, os, nx, ny, t * kTile, w2y, is_signed, s);
+            }
+          }
+          for (int64_t y = 0; y < ny; ++y) {
+            axis0_row(hs + y * nx, os + y * nx, nx, w2x, is_signed, s);
+          }
+        }
+      }
+    } else {
+      // Few slices: parallel over tiles, then over rows (same per-line work, same result).
+#pragma omp parallel
+      {
+        LineScratch s(max_n);
+        if (ny > 1) {
+#pragma omp for schedule(static)
+          for (int64_t i = 0; i < nz * n_tiles; ++i) {
+            const int64_t z = i / n_tiles;
+            axis1_tile(h + z * slice, occ + z * slice, nx, ny, (i % n_tiles) * kTile, w2y,
+                       is_signed, s);
+          }
+        }
+#pragma omp for schedule(static)
+        for (int64_t r = 0; r < nz * ny; ++r) {
+          axis0_row(h + r * nx, occ + r * nx, nx, w2x, is_signed, s);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+template <int D>
+void squared_edt(const grid::OccupancyGrid<D>& occupancy, EdtTarget target,
+                 grid::Grid<float, D>* out) {
+  prepare_out(occupancy, out, "squared_edt");
+  transform(occupancy, target == EdtTarget::kOccupied ? ScanMode::kToOccupied : ScanMode::kToFree,
+            out);
+}
+
+template <int D>
+grid::Grid<float, D> squared_edt(const grid::OccupancyGrid<D>& occupancy, EdtTarget target) {
+  grid::Grid<float, D> out;
+  squared_edt(occupancy, target, &out);
+  return out;
+}
+
+template <int D>
+void signed_distance(const grid::OccupancyGrid<D>& occupancy, grid::Grid<float, D>* out) {
+  prepare_out(occupancy, out, "signed_distance");
+  transform(occupancy, ScanMode::kSigned, out);
+}
+
+template <int D>
+grid::Grid<float, D> signed_distance(const grid::OccupancyGrid<D>& occupancy) {
+  grid::Grid<float, D> out;
+  signed_distance(occupancy, &out);
+  return out;
+}
+
+template void squared_edt<2>(const grid::OccupancyGrid<2>&, EdtTarget, grid::Grid<float, 2>*);
+template void squared_edt<3>(const grid::OccupancyGrid<3>&, EdtTarget, grid::Grid<float, 3>*);
+template grid::Grid<float, 2> squared_edt<2>(const grid::OccupancyGrid<2>&, EdtTarget);
+template grid::Grid<float, 3> squared_edt<3>(const grid::OccupancyGrid<3>&, EdtTarget);
+template void signed_distance<2>(const grid::OccupancyGrid<2>&, grid::Grid<float, 2>*);
+template void signed_distance<3>(const grid::OccupancyGrid<3>&, grid::Grid<float, 3>*);
+template grid::Grid<float, 2> signed_distance<2>(const grid::OccupancyGrid<2>&);
+template grid::Grid<float, 3> signed_distance<3>(const grid::OccupancyGrid<3>&);
+
+}  // namespace rhap::distance

@@ -1,0 +1,122 @@
+#include "rhap/distance/grid_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rhap/core/error.h"
+#include "rhap/core/rng.h"
+#include "rhap/grid/occupancy.h"
+#include "support/numeric.h"
+
+namespace rhap::distance {
+namespace {
+
+// A grid holding the affine function a·p + b at its voxel centres: multilinear interpolation
+// reproduces it exactly, so value and gradient (metres per metre) are known everywhere inside.
+grid::Grid<float, 3> affine_grid(const grid::GridGeometry3& g, const Vec3& a, double b) {
+  grid::Grid<float, 3> v(g);
+  for (int64_t l = 0; l < v.count(); ++l)
+    v[l] = static_cast<float>(a.dot(g.centre_m(g.unravel(l))) + b);
+  return v;
+}
+
+TEST(GridField, ReproducesAffineFieldWithGradientInMetresPerMetre) {
+  // Anisotropic voxels: a gradient not divided by the voxel size would be off by 0.05 / 0.1 / 0.2.
+  const auto g =
+      grid::GridGeometry3::make(Vec3i(9, 7, 5), Vec3(-0.3, 0.2, 0.1), Vec3(0.05, 0.1, 0.2));
+  const Vec3 a(0.5, -0.25, 0.125);
+  const GridDistanceField3 field(affine_grid(g, a, 0.75));
+  Rng rng(3);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p(rng.uniform(-0.3, 0.1), rng.uniform(0.2, 0.8), rng.uniform(0.1, 0.9));
+    Vec3 J;
+    const double d = field.distance(p, &J);
+    // Values are stored as float: agreement to float precision.
+    EXPECT_NEAR(d, a.dot(p) + 0.75, 1e-6);
+    EXPECT_LT((J - a).norm(), 1e-5) << J.transpose();
+  }
+}
+
+TEST(GridField, GradientMatchesNumericDerivativeOfInterpolant) {
+  Rng rng(11);
+  const auto g = grid::GridGeometry3::make(Vec3i(6, 5, 4), Vec3::Zero(), Vec3(0.1, 0.07, 0.05));
+  grid::Grid<float, 3> v(g);
+  for (int64_t l = 0; l < v.count(); ++l) v[l] = static_cast<float>(rng.uniform(-1, 1));
+  const GridDistanceField3 field(v);
+  for (int i = 0; i < 200; ++i) {
+    // Inside the box and beyond it (the extension), away from cell boundaries' kinks.
+    const Vec3 p(rng.uniform(-0.3, 0.8), rng.uniform(-0.3, 0.6), rng.uniform(-0.2, 0.4));
+    Vec3 J;
+    field.distance(p, &J);
+    const Vec3 Jn =
+        testing::numeric_gradient<3>([&](const Vec3& x) { return field.distance(x); }, p, 1e-7);
+    EXPECT_TRUE(J.isApprox(Jn, 1e-4) || (J - Jn).norm() < 1e-5)
+        << J.transpose() << " vs " << Jn.transpose();
+  }
+}
+
+TEST(GridField, EqualsGridValuesAtVoxelCentres) {
+  grid::OccupancyGrid2 occ(grid::GridGeometry2::make(Vec2i(20, 10), Vec2(1.0, -1.0), 0.05), 0);
+  grid::mark_box(occ, Box2{Vec2(1.3, -0.8), Vec2(1.5, -0.6)});
+  const GridDistanceField2 field = GridDistanceField2::from_occupancy(occ);
+  const auto& g = field.geometry();
+  for (int64_t l = 0; l < field.values().count(); ++l) {
+    const Vec2 p = g.centre_m(g.unravel(l));
+    EXPECT_NEAR(field.distance(p), field.values()[l], 1e-6);
+  }
+  // The upper face of the box of centres is inside (no out-of-range edge case).
+  EXPECT_TRUE(field.in_interpolation_box(g.last_centre_m()));
+  EXPECT_NEAR(field.distance(g.last_centre_m()), field.values()[field.values().count() - 1], 1e-6);
+}
+
+TEST(GridField, OutsideTheMapFallsOffAndPointsBackInside) {
+  const auto g = grid::GridGeometry3::make(Vec3i(10, 10, 10), Vec3::Zero(), 0.1);
+  const GridDistanceField3 field(affine_grid(g, Vec3(0, 0, 0), 2.0));  // 2 m everywhere inside
+  Vec3 J;
+  // 0.5 m beyond the +x face (last centre at x = 0.9).
+  double d = field.distance(Vec3(1.4, 0.5, 0.5), &J);
+  EXPECT_NEAR(d, 1.5, 1e-9);
+  EXPECT_TRUE(J.isApprox(Vec3(-1, 0, 0)));
+  // Beyond a corner: distance to the corner, gradient towards it.
+  d = field.distance(Vec3(-0.3, -0.4, 0.5), &J);
+  EXPECT_NEAR(d, 2.0 - 0.5, 1e-9);
+  EXPECT_TRUE(J.isApprox(Vec3(0.6, 0.8, 0)));
+  // Far away: negative (treated as an obstacle), never zero cost with zero gradient.
+  d = field.distance(Vec3(0.5, 0.5, 10.0), &J);
+  EXPECT_LT(d, 0.0);
+  EXPECT_GT(J.norm(), 0.9);
+  // Continuous across the boundary.
+  EXPECT_NEAR(field.distance(Vec3(0.9 + 1e-9, 0.5, 0.5)), field.distance(Vec3(0.9, 0.5, 0.5)),
+              1e-8);
+}
+
+TEST(GridField, EmptyMapIsInfinitelyFarWithZeroGradient) {
+  grid::OccupancyGrid3 occ(grid::GridGeometry3::make(Vec3i(4, 4, 4), Vec3::Zero(), 0.1), 0);
+  const GridDistanceField3 field = GridDistanceField3::from_occupancy(occ);
+  Vec3 J = Vec3::Ones();
+  EXPECT_EQ(field.distance(Vec3(0.1, 0.1, 0.1), &J), INFINITY);
+  EXPECT_TRUE(J.isZero());
+  EXPECT_EQ(field.distance(Vec3(5, 5, 5), &J), INFINITY);
+}
+
+TEST(GridField, NonFiniteQueryThrows) {
+  const auto g = grid::GridGeometry3::make(Vec3i(4, 4, 4), Vec3::Zero(), 0.1);
+  const GridDistanceField3 field(affine_grid(g, Vec3::Zero(), 1.0));
+  EXPECT_THROW(field.distance(Vec3(NAN, 0, 0)), Error);
+  EXPECT_THROW(field.distance(Vec3(0, INFINITY, 0)), Error);
+}
+
+TEST(GridField, SingleVoxelAxisIsHandled) {
+  // A 2-D-like 3-D grid (nz = 1): z outside the single slice falls off with |z − z0|.
+  const auto g = grid::GridGeometry3::make(Vec3i(5, 5, 1), Vec3::Zero(), 0.1);
+  const GridDistanceField3 field(affine_grid(g, Vec3(1, 0, 0), 0.0));
+  Vec3 J;
+  EXPECT_NEAR(field.distance(Vec3(0.2, 0.2, 0.0), &J), 0.2, 1e-7);
+  EXPECT_NEAR(J.x(), 1.0, 1e-6);
+  EXPECT_NEAR(field.distance(Vec3(0.2, 0.2, 0.3), &J), 0.2 - 0.3, 1e-7);
+  EXPECT_NEAR(J.z(), -1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace rhap::distance
