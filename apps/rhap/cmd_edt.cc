@@ -22,8 +22,10 @@ struct EdtOptions {
 
 template <int D>
 int run_edt(const io::NpyArray& array, const EdtOptions& o) {
-  const auto geometry =
+  // Validates the voxel size; the size comes from the array (zero size = take it from there).
+  auto geometry =
       grid::GridGeometry<D>::make(Veci<D>::Ones(), Vec<D>::Zero(), o.voxel_size_m, "--voxel-size");
+  geometry.size.setZero();
   const grid::OccupancyGrid<D> occ = io::npy_to_occupancy<D>(array, geometry, o.in);
   Stopwatch sw;
   grid::Grid<double, D> out(occ.geometry());

@@ -29,67 +29,121 @@ constexpr int64_t kScanChunkBytes = 256 * 1024;
 // Per-thread buffers for the lower envelope of one line of up to n sites.
 struct LineScratch {
   explicit LineScratch(int64_t n)
-      : v(n), f(n), g(n), a(n), b(n), occ(n), tile(n * kTile), tile_occ(n * kTile) {}
-  std::vector<int32_t> v;   // sites of the parabolas in the envelope
-  std::vector<double> f;    // f(v)
-  std::vector<double> g;    // f(v) + w²v²
-  std::vector<float> a;     // signed distance: line of d² to occupied
-  std::vector<float> b;     // signed distance: line of d² to free
-  std::vector<uint8_t> occ;       // signed distance: occupancy of a gathered line
+      : v(n),
+        site(n + 1),
+        site2(n + 1),
+        starts(n + 2),
+        f(n),
+        g(n),
+        a(n),
+        b(n),
+        tile(n * kTile),
+        tile_occ(n * kTile) {}
+  std::vector<int32_t> v;         // sites of the parabolas in the envelope
+  std::vector<int32_t> site;      // candidate sites after the first filter
+  std::vector<int32_t> site2;     // candidate sites after the second filter
+  std::vector<int32_t> starts;    // starts[q]: envelope parabolas whose interval begins at q
+  std::vector<double> f;          // f(v)
+  std::vector<double> g;          // f(v) + w²v²
+  std::vector<float> a;           // signed distance: line of d² to occupied
+  std::vector<float> b;           // signed distance: line of d² to free
   std::vector<float> tile;        // kTile gathered columns, one after the other
   std::vector<uint8_t> tile_occ;  // their occupancy
 };
 
 // d(q) = min_p w²(q − p)² + f(p) over sites p with finite f(p), +inf when there is none, in place
-// (f is read completely before d is written). Felzenszwalb–Huttenlocher with g(p) = f(p) + w²p²:
-// the top parabola v_k is dropped for q when (g_q − g_k)(v_k − v_{k−1}) ≤ (g_k − g_{k−1})(q − v_k),
-// i.e. the intersection s(v_k, q) = (g_q − g_k) / (2w²(q − v_k)) is not right of s(v_{k−1}, v_k);
-// with integer f and w = 1 every product is an exact integer in double, so the result is exact.
+// (f is read completely before d is written). Felzenszwalb–Huttenlocher on g(p) = f(p) + w²p²:
+// parabola p lies above min(P_l, P_r) of sites l < p < r (and can be dropped) iff
+// (g_r − g_p)(p − l) ≤ (g_p − g_l)(r − p), i.e. s(p, r) ≤ s(l, p) with the intersection
+// s(l, p) = (g_p − g_l) / (2w²(p − l)). With integer f and w = 1 every product is an exact integer
+// in double, so the result is exact. Mispredicted branches dominate the classic algorithm, so
+// two branch-free filters drop sites dominated by their neighbours (adjacent voxels, then
+// neighbours in the filtered list) before the stack pass, and the output is written by a
+// branch-free prefix count over the integer interval starts.
 void envelope(float* line, int64_t n, double w2, LineScratch& s) {
+  int32_t* site = s.site.data();
+  int64_t m = 0;
+  {
+    // Adjacent sites: p is dominated iff 2f_p − f_{p−1} − f_{p+1} ≥ 2w² (false next to an inf).
+    const double two_w2 = 2.0 * w2;
+    double fl = kInf;
+    double fc = line[0];
+    for (int64_t q = 0; q < n; ++q) {
+      const double fr = q + 1 < n ? static_cast<double>(line[q + 1]) : static_cast<double>(kInf);
+      const bool keep = fc < kInf && !(2.0 * fc - fl - fr >= two_w2);
+      site[m] = static_cast<int32_t>(q);
+      m += keep;
+      fl = fc;
+      fc = fr;
+    }
+  }
+  if (m == 0) {
+    std::fill(line, line + n, kInf);
+    return;
+  }
+  if (m > 2) {
+    // Neighbours in the filtered list (removing several at once is safe: see the header maths).
+    int32_t* s2 = s.site2.data();
+    int64_t m2 = 1;
+    s2[0] = site[0];
+    double gl = static_cast<double>(line[site[0]]) + w2 * double(site[0]) * double(site[0]);
+    double gp = static_cast<double>(line[site[1]]) + w2 * double(site[1]) * double(site[1]);
+    for (int64_t i = 1; i + 1 < m; ++i) {
+      const int32_t l = site[i - 1];
+      const int32_t p = site[i];
+      const int32_t r = site[i + 1];
+      const double gr = static_cast<double>(line[r]) + w2 * double(r) * double(r);
+      const bool keep = !((gr - gp) * double(p - l) <= (gp - gl) * double(r - p));
+      s2[m2] = p;
+      m2 += keep;
+      gl = gp;
+      gp = gr;
+    }
+    s2[m2++] = site[m - 1];
+    site = s2;
+    m = m2;
+  }
   int32_t* v = s.v.data();
   double* fv = s.f.data();
   double* g = s.g.data();
   int64_t k = -1;
-  for (int64_t q = 0; q < n; ++q) {
-    const float fq = line[q];
-    if (!(fq < kInf)) continue;  // a site with no target contributes no parabola
-    const double dq = static_cast<double>(q);
-    const double gq = static_cast<double>(fq) + w2 * dq * dq;
-    while (k >= 1 && (gq - g[k]) * static_cast<double>(v[k] - v[k - 1]) <=
-                         (g[k] - g[k - 1]) * static_cast<double>(q - v[k])) {
+  for (int64_t i = 0; i < m; ++i) {
+    const int32_t q = site[i];
+    const double fq = line[q];
+    const double gq = fq + w2 * double(q) * double(q);
+    while (k >= 1 && (gq - g[k]) * double(v[k] - v[k - 1]) <= (g[k] - g[k - 1]) * double(q - v[k])) {
       --k;
     }
     ++k;
-    v[k] = static_cast<int32_t>(q);
+    v[k] = q;
     fv[k] = fq;
     g[k] = gq;
   }
-  if (k < 0) {
-    std::fill(line, line + n, kInf);
-    return;
-  }
   // Parabola j is the minimum for q in [⌈s(v_{j−1}, v_j)⌉, ⌈s(v_j, v_{j+1})⌉).
-  int64_t q = 0;
+  int32_t* starts = s.starts.data();
+  std::fill(starts, starts + n + 1, 0);
   const double inv_2w2 = 0.5 / w2;
-  for (int64_t j = 0; j <= k; ++j) {
-    int64_t end = n;
-    if (j < k) {
-      const double sj = (g[j + 1] - g[j]) * inv_2w2 / static_cast<double>(v[j + 1] - v[j]);
-      const double c = std::ceil(sj);
-      end = c <= static_cast<double>(q) ? q : (c >= static_cast<double>(n) ? n : int64_t(c));
-    }
-    const double vj = v[j];
-    const double fj = fv[j];
-    for (; q < end; ++q) {
-      const double d = static_cast<double>(q) - vj;
-      line[q] = static_cast<float>(w2 * d * d + fj);
-    }
+  const double n_d = static_cast<double>(n);
+  for (int64_t j = 0; j < k; ++j) {
+    double sj = (g[j + 1] - g[j]) * inv_2w2 / double(v[j + 1] - v[j]);
+    sj = std::min(std::max(sj, -1.0), n_d);
+    int64_t c = static_cast<int64_t>(sj);  // truncation, then up to the ceiling
+    c += static_cast<double>(c) < sj;
+    starts[std::max<int64_t>(c, 0)] += 1;
+  }
+  int64_t j = 0;
+  for (int64_t q = 0; q < n; ++q) {
+    j += starts[q];
+    const double d = static_cast<double>(q - v[j]);
+    line[q] = static_cast<float>(w2 * d * d + fv[j]);
   }
 }
 
 // Signed-distance line: h holds d² to the nearest voxel of the opposite state (d² to occupied on
 // free voxels, d² to free on occupied ones); runs the envelope for both states and keeps for each
-// voxel the one it needs. A line with only one state needs one envelope.
+// voxel the one it needs. A target voxel whose two neighbours are also targets has f = 0 like them,
+// so its parabola is the minimum only on (p − ½, p + ½), i.e. only at its own voxel, whose value
+// is taken from the other envelope: it is left out (+inf). A line with one state needs one pass.
 void signed_envelope(float* h, const uint8_t* occ, int64_t n, double w2, LineScratch& s) {
   int64_t n_occ = 0;
   for (int64_t q = 0; q < n; ++q) n_occ += occ[q] != 0;
@@ -101,8 +155,11 @@ void signed_envelope(float* h, const uint8_t* occ, int64_t n, double w2, LineScr
   float* b = s.b.data();
   for (int64_t q = 0; q < n; ++q) {
     const bool o = occ[q] != 0;
-    a[q] = o ? 0.0f : h[q];
-    b[q] = o ? h[q] : 0.0f;
+    const bool same_left = q == 0 || (occ[q - 1] != 0) == o;
+    const bool same_right = q + 1 == n || (occ[q + 1] != 0) == o;
+    const float zero = same_left && same_right ? kInf : 0.0f;  // interior target: not needed
+    a[q] = o ? zero : h[q];
+    b[q] = o ? h[q] : zero;
   }
   envelope(a, n, w2, s);
   envelope(b, n, w2, s);

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Bad input to the CLI: a clear message naming the file and exit code 2, never a crash.
+set -uo pipefail
+rhap=$1
+dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
+fail=0
+expect() {  # expect CODE PATTERN -- command...
+  local code=$1 pattern=$2; shift 3
+  local err rc
+  err=$("$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" != "$code" ] || ! grep -q -- "$pattern" <<<"$err"; then
+    echo "FAIL: '$*' exited $rc (want $code), stderr: $err"; fail=1
+  else
+    echo "ok: $* -> $rc: $(head -c 160 <<<"$err" | tr '\n' ' ')"
+  fi
+}
+printf 'not a numpy file' > "$dir/bad.npy"
+# A 1-D uint8 array (valid .npy, wrong rank for edt).
+printf '\x93NUMPY\x01\x00\x76\x00{'"'"'descr'"'"': '"'"'|u1'"'"', '"'"'fortran_order'"'"': False, '"'"'shape'"'"': (4,), }' > "$dir/rank1.npy"
+python3 - "$dir/rank1.npy" <<'PY'
+import sys
+p = sys.argv[1]
+h = b"{'descr': '|u1', 'fortran_order': False, 'shape': (4,), }"
+h = h + b" " * (118 - 10 - len(h) - 1) + b"\n"
+open(p, "wb").write(b"\x93NUMPY\x01\x00" + len(h).to_bytes(2, "little") + h + b"\x00\x01\x00\x01")
+h2 = b"{'descr': '|u1', 'fortran_order': False, 'shape': (2, 2), }"
+h2 = h2 + b" " * (118 - 10 - len(h2) - 1) + b"\n"
+open(p.replace("rank1", "ok2d"), "wb").write(b"\x93NUMPY\x01\x00" + len(h2).to_bytes(2, "little") + h2 + b"\x00\x01\x00\x00")
+open(p.replace("rank1", "truncated"), "wb").write(b"\x93NUMPY\x01\x00" + len(h2).to_bytes(2, "little") + h2 + b"\x00")
+PY
+printf 'resolution: 0.05\norigin: [0, 0, 0]\n' > "$dir/noimage.yaml"
+printf 'image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n' > "$dir/badpgm.yaml"
+printf 'P5\n0 4\n255\n' > "$dir/m.pgm"
+
+expect 2 "missing.npy" -- "$rhap" edt "$dir/missing.npy" "$dir/o.npy"
+expect 2 "bad.npy" -- "$rhap" edt "$dir/bad.npy" "$dir/o.npy"
+expect 2 "rank 1" -- "$rhap" edt "$dir/rank1.npy" "$dir/o.npy"
+expect 2 "truncated" -- "$rhap" edt "$dir/truncated.npy" "$dir/o.npy"
+expect 2 "voxel" -- "$rhap" edt "$dir/ok2d.npy" "$dir/o.npy" --voxel-size 0
+expect 2 "voxel" -- "$rhap" edt "$dir/ok2d.npy" "$dir/o.npy" --voxel-size nan
+expect 2 "no/such/dir" -- "$rhap" edt "$dir/ok2d.npy" "$dir/no/such/dir/o.npy"
+expect 2 "image" -- "$rhap" field "$dir/noimage.yaml" --png "$dir/x.png"
+expect 2 "m.pgm" -- "$rhap" field "$dir/badpgm.yaml" --png "$dir/x.png"
+expect 2 "" -- "$rhap" edt
+expect 2 "" -- "$rhap" nosuchcommand
+# And the good path works, including --help on every command.
+"$rhap" edt "$dir/ok2d.npy" "$dir/o.npy" || { echo "FAIL: good edt"; fail=1; }
+for c in edt field demo "bench distance"; do
+  $rhap $c --help > /dev/null || { echo "FAIL: rhap $c --help"; fail=1; }
+done
+exit $fail
