@@ -19,8 +19,8 @@ using rhap::distance::EdtTarget;
 
 template <int D>
 rhap::grid::OccupancyGrid<D> random_grid(int64_t n, double p) {
-  rhap::grid::OccupancyGrid<D> g(rhap::grid::GridGeometry<D>::make(
-      rhap::Veci<D>::Constant(n), rhap::Vec<D>::Zero(), 0.05));
+  rhap::grid::OccupancyGrid<D> g(
+      rhap::grid::GridGeometry<D>::make(rhap::Veci<D>::Constant(n), rhap::Vec<D>::Zero(), 0.05));
   rhap::Rng rng(42);
   for (int64_t i = 0; i < g.count(); ++i) g[i] = rng.bernoulli(p) ? 1 : 0;
   return g;
@@ -35,8 +35,8 @@ void BM_RhapEdt(benchmark::State& state, int64_t n) {
     rhap::distance::squared_edt(occ, EdtTarget::kOccupied, &out);
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["voxels/s"] =
-      benchmark::Counter(static_cast<double>(occ.count()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["voxels/s"] = benchmark::Counter(static_cast<double>(occ.count()),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 
 template <int D>

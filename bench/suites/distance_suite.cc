@@ -235,14 +235,14 @@ void bench_composite(Runner& r) {
         });
       };
       const BenchRow sq = r.add(
-          "query", "100k queries + gradient, " + name, "static grid", 1,
+          "query", "100k queries+gradient, " + name, "static grid", 1,
           run([&](const Vec3& p, double, Vec3* J) { return static_field->distance(p, J); }), 1e5);
       compare(
-          r.add("query", "100k queries + gradient, " + name, "lazy composite", 1,
+          r.add("query", "100k queries+gradient, " + name, "lazy composite", 1,
                 run([&](const Vec3& p, double t, Vec3* J) { return lazy.distance(p, t, J); }), 1e5),
           sq);
       compare(
-          r.add("query", "100k queries + gradient, " + name, "materialised composite", 1,
+          r.add("query", "100k queries+gradient, " + name, "materialised composite", 1,
                 run([&](const Vec3& p, double t, Vec3* J) { return mat.distance(p, t, J); }), 1e5),
           sq);
     }
@@ -270,12 +270,12 @@ std::string format_table(const DistanceBenchReport& report) {
       group = row.group;
       os << "\n"
          << group << "\n"
-         << std::left << std::setw(44) << "  scene" << std::setw(30) << "method" << std::right
+         << std::left << std::setw(62) << "  scene" << std::setw(30) << "method" << std::right
          << std::setw(4) << "thr" << std::setw(12) << "median ms" << std::setw(11) << "Mvox/s"
          << std::setw(8) << "GB/s" << std::setw(12) << "speed-up"
          << "  vs\n";
     }
-    os << "  " << std::left << std::setw(42) << row.scene << std::setw(30) << row.method
+    os << "  " << std::left << std::setw(60) << row.scene << std::setw(30) << row.method
        << std::right << std::setw(4) << row.threads << std::setw(12)
        << std::setprecision(row.median_ms < 0.1 ? 5 : 2) << row.median_ms << std::setw(11)
        << std::setprecision(1) << row.mvox_per_s << std::setw(8) << std::setprecision(2)

@@ -39,8 +39,8 @@ std::string label(const grid::OccupancyGrid<D>& g, double p, EdtTarget t) {
 }
 
 // Exact (rel_tol = 0) or relative comparison; infinities must match exactly.
-void expect_matches(const std::vector<float>& got, const std::vector<double>& want,
-                    double rel_tol, const std::string& what) {
+void expect_matches(const std::vector<float>& got, const std::vector<double>& want, double rel_tol,
+                    const std::string& what) {
   ASSERT_EQ(got.size(), want.size()) << what;
   int64_t bad = 0;
   for (size_t i = 0; i < got.size() && bad < 5; ++i) {
@@ -60,13 +60,13 @@ template <int D>
 std::vector<Veci<D>> test_sizes();
 template <>
 std::vector<Veci<2>> test_sizes<2>() {
-  return {Veci<2>(1, 23), Veci<2>(23, 1), Veci<2>(1, 1), Veci<2>(17, 13), Veci<2>(64, 3),
-          Veci<2>(45, 38)};
+  return {Veci<2>(1, 23),  Veci<2>(23, 1), Veci<2>(1, 1),
+          Veci<2>(17, 13), Veci<2>(64, 3), Veci<2>(45, 38)};
 }
 template <>
 std::vector<Veci<3>> test_sizes<3>() {
-  return {Veci<3>(17, 5, 9), Veci<3>(33, 31, 7), Veci<3>(1, 1, 20), Veci<3>(5, 1, 11),
-          Veci<3>(1, 9, 1), Veci<3>(40, 3, 2)};
+  return {Veci<3>(17, 5, 9), Veci<3>(33, 31, 7), Veci<3>(1, 1, 20),
+          Veci<3>(5, 1, 11), Veci<3>(1, 9, 1),   Veci<3>(40, 3, 2)};
 }
 
 template <int D>
@@ -107,7 +107,8 @@ TEST(EdtTest, OpenCvAgreesWithOracle) {
   grid::Grid<float, 2> out;
   for (double voxel : {1.0, 0.05}) {
     for (double p : kOccupancies) {
-      grid::OccupancyGrid2 occ = random_grid<2>(Veci<2>(57, 41), Vec<2>::Constant(voxel), p, ++seed);
+      grid::OccupancyGrid2 occ =
+          random_grid<2>(Veci<2>(57, 41), Vec<2>::Constant(voxel), p, ++seed);
       occ[100] = 1;  // OpenCV has no +inf: keep at least one occupied voxel
       bench::opencv_squared_edt(occ, &out);
       const std::vector<double> want = test::brute_force_squared_edt(occ, EdtTarget::kOccupied);
@@ -155,7 +156,21 @@ TEST(EdtTest, SignedDistanceMatchesOracle) {
       }
     }
   }
+  for (const Veci<3>& size : test_sizes<3>()) {  // thin grids: lines of one state, length 1
+    for (double p : kOccupancies) {
+      const grid::OccupancyGrid3 occ = random_grid<3>(size, Vec<3>::Ones(), p, ++seed);
+      signed_distance(occ, &out3);
+      expect_matches(out3.values(), test::brute_force_signed_distance(occ), 1e-6, "sdf small");
+    }
+  }
   grid::Grid2<float> out2;
+  for (const Veci<2>& size : test_sizes<2>()) {
+    for (double p : kOccupancies) {
+      const grid::OccupancyGrid2 occ = random_grid<2>(size, Vec<2>::Ones(), p, ++seed);
+      signed_distance(occ, &out2);
+      expect_matches(out2.values(), test::brute_force_signed_distance(occ), 1e-6, "sdf small 2-D");
+    }
+  }
   for (double p : kOccupancies) {
     const grid::OccupancyGrid2 occ = random_grid<2>(Veci<2>(37, 29), Vec<2>(0.1, 0.05), p, ++seed);
     signed_distance(occ, &out2);

@@ -40,7 +40,8 @@ template <int D>
 std::vector<double> brute_force_signed_distance(const grid::OccupancyGrid<D>& occupancy) {
   const std::vector<double> to_occ =
       brute_force_squared_edt(occupancy, distance::EdtTarget::kOccupied);
-  const std::vector<double> to_free = brute_force_squared_edt(occupancy, distance::EdtTarget::kFree);
+  const std::vector<double> to_free =
+      brute_force_squared_edt(occupancy, distance::EdtTarget::kFree);
   std::vector<double> sdf(to_occ.size());
   for (size_t i = 0; i < sdf.size(); ++i) sdf[i] = std::sqrt(to_occ[i]) - std::sqrt(to_free[i]);
   return sdf;

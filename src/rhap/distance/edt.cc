@@ -26,25 +26,28 @@ constexpr int64_t kTile = 16;
 // Target size in bytes of one chunk of the first-pass scan (forward results re-read from L2).
 constexpr int64_t kScanChunkBytes = 256 * 1024;
 
-// Per-thread buffers for the lower envelope of one line of up to n sites.
+// Per-thread buffers for the lower envelope of one line of up to n sites (and, in 3-D, for one
+// tile of kTile gathered columns of length tile_n).
 struct LineScratch {
-  explicit LineScratch(int64_t n)
+  LineScratch(int64_t n, int64_t tile_n)
       : v(n),
         site(n + 1),
         site2(n + 1),
         starts(n + 2),
         f(n),
         g(n),
+        g_line(n + 2),
         a(n),
         b(n),
-        tile(n * kTile),
-        tile_occ(n * kTile) {}
+        tile(tile_n * kTile),
+        tile_occ(tile_n * kTile) {}
   std::vector<int32_t> v;         // sites of the parabolas in the envelope
   std::vector<int32_t> site;      // candidate sites after the first filter
   std::vector<int32_t> site2;     // candidate sites after the second filter
   std::vector<int32_t> starts;    // starts[q]: envelope parabolas whose interval begins at q
   std::vector<double> f;          // f(v)
   std::vector<double> g;          // f(v) + w²v²
+  std::vector<double> g_line;     // f(q) + w²q² of every voxel of the line, guarded by +inf
   std::vector<float> a;           // signed distance: line of d² to occupied
   std::vector<float> b;           // signed distance: line of d² to free
   std::vector<float> tile;        // kTile gathered columns, one after the other
@@ -61,21 +64,21 @@ struct LineScratch {
 // neighbours in the filtered list) before the stack pass, and the output is written by a
 // branch-free prefix count over the integer interval starts.
 void envelope(float* line, int64_t n, double w2, LineScratch& s) {
+  // g of every voxel, with +inf guards at −1 and n.
+  double* gs = s.g_line.data() + 1;
+  gs[-1] = kInf;
+  gs[n] = kInf;
+  for (int64_t q = 0; q < n; ++q) {
+    const double dq = static_cast<double>(q);
+    gs[q] = static_cast<double>(line[q]) + w2 * dq * dq;
+  }
+  // Adjacent sites: p is dominated iff 2g_p ≥ g_{p−1} + g_{p+1} (never next to an inf).
   int32_t* site = s.site.data();
   int64_t m = 0;
-  {
-    // Adjacent sites: p is dominated iff 2f_p − f_{p−1} − f_{p+1} ≥ 2w² (false next to an inf).
-    const double two_w2 = 2.0 * w2;
-    double fl = kInf;
-    double fc = line[0];
-    for (int64_t q = 0; q < n; ++q) {
-      const double fr = q + 1 < n ? static_cast<double>(line[q + 1]) : static_cast<double>(kInf);
-      const bool keep = fc < kInf && !(2.0 * fc - fl - fr >= two_w2);
-      site[m] = static_cast<int32_t>(q);
-      m += keep;
-      fl = fc;
-      fc = fr;
-    }
+  for (int64_t q = 0; q < n; ++q) {
+    const bool keep = gs[q] < kInf && !(2.0 * gs[q] >= gs[q - 1] + gs[q + 1]);
+    site[m] = static_cast<int32_t>(q);
+    m += keep;
   }
   if (m == 0) {
     std::fill(line, line + n, kInf);
@@ -86,18 +89,13 @@ void envelope(float* line, int64_t n, double w2, LineScratch& s) {
     int32_t* s2 = s.site2.data();
     int64_t m2 = 1;
     s2[0] = site[0];
-    double gl = static_cast<double>(line[site[0]]) + w2 * double(site[0]) * double(site[0]);
-    double gp = static_cast<double>(line[site[1]]) + w2 * double(site[1]) * double(site[1]);
     for (int64_t i = 1; i + 1 < m; ++i) {
       const int32_t l = site[i - 1];
       const int32_t p = site[i];
       const int32_t r = site[i + 1];
-      const double gr = static_cast<double>(line[r]) + w2 * double(r) * double(r);
-      const bool keep = !((gr - gp) * double(p - l) <= (gp - gl) * double(r - p));
+      const bool keep = !((gs[r] - gs[p]) * double(p - l) <= (gs[p] - gs[l]) * double(r - p));
       s2[m2] = p;
       m2 += keep;
-      gl = gp;
-      gp = gr;
     }
     s2[m2++] = site[m - 1];
     site = s2;
@@ -109,14 +107,14 @@ void envelope(float* line, int64_t n, double w2, LineScratch& s) {
   int64_t k = -1;
   for (int64_t i = 0; i < m; ++i) {
     const int32_t q = site[i];
-    const double fq = line[q];
-    const double gq = fq + w2 * double(q) * double(q);
-    while (k >= 1 && (gq - g[k]) * double(v[k] - v[k - 1]) <= (g[k] - g[k - 1]) * double(q - v[k])) {
+    const double gq = gs[q];
+    while (k >= 1 &&
+           (gq - g[k]) * double(v[k] - v[k - 1]) <= (g[k] - g[k - 1]) * double(q - v[k])) {
       --k;
     }
     ++k;
     v[k] = q;
-    fv[k] = fq;
+    fv[k] = line[q];
     g[k] = gq;
   }
   // Parabola j is the minimum for q in [⌈s(v_{j−1}, v_j)⌉, ⌈s(v_j, v_{j+1})⌉).
@@ -168,8 +166,11 @@ void signed_envelope(float* h, const uint8_t* occ, int64_t n, double w2, LineScr
 
 // First pass along the last axis (length nl, stride `plane`): h = w²·k² with k the distance in
 // voxels along the line to the nearest target (kSigned: to the nearest voxel of the other state),
-// +inf when the line has none. Counts are exact floats; inf + 1 stays inf.
+// +inf when the line has none. Counts are floats reset by multiplying with a 0/1 mask (branch-free,
+// so it vectorises); "no target yet" is kFar, which + 1 leaves unchanged and whose w²·kFar² is
+// beyond the float range, so it becomes +inf when the result is rounded to float.
 enum class ScanMode { kToOccupied, kToFree, kSigned };
+constexpr float kFar = 1e30f;
 
 template <ScanMode kMode>
 void scan_last_axis(const uint8_t* occ, float* out, int64_t plane, int64_t nl, double w2) {
@@ -184,49 +185,38 @@ void scan_last_axis(const uint8_t* occ, float* out, int64_t plane, int64_t nl, d
     for (int64_t ci = 0; ci < n_chunks; ++ci) {
       const int64_t c0 = ci * chunk;
       const int64_t len = std::min(chunk, plane - c0);
-      float* co = to_occ.data();
-      float* cf = to_free.data();
-      std::fill(co, co + len, kInf);
-      std::fill(cf, cf + len, kInf);
-      for (int64_t z = 0; z < nl; ++z) {
-        const uint8_t* o = occ + z * plane + c0;
-        float* h = out + z * plane + c0;
-        for (int64_t c = 0; c < len; ++c) {
-          const bool occupied = o[c] != 0;
-          if constexpr (kMode == ScanMode::kToOccupied) {
-            co[c] = occupied ? 0.0f : co[c] + 1.0f;
-            h[c] = co[c];
-          } else if constexpr (kMode == ScanMode::kToFree) {
-            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
-            h[c] = cf[c];
-          } else {
-            co[c] = occupied ? 0.0f : co[c] + 1.0f;
-            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
-            h[c] = occupied ? cf[c] : co[c];
-          }
+      float* __restrict co = to_occ.data();
+      float* __restrict cf = to_free.data();
+      // Voxels since the last target (forward sweep), then since the next one (backward).
+      const auto step = [&](const uint8_t* __restrict o, int64_t c) {
+        const float m_occ = static_cast<float>(o[c] != 0);
+        if constexpr (kMode == ScanMode::kToOccupied) {
+          co[c] = (co[c] + 1.0f) * (1.0f - m_occ);
+          return co[c];
+        } else if constexpr (kMode == ScanMode::kToFree) {
+          cf[c] = (cf[c] + 1.0f) * m_occ;
+          return cf[c];
+        } else {
+          co[c] = (co[c] + 1.0f) * (1.0f - m_occ);
+          cf[c] = (cf[c] + 1.0f) * m_occ;
+          return co[c] + cf[c];  // one of them is 0: the count to the other state
         }
+      };
+      std::fill(co, co + len, kFar);
+      std::fill(cf, cf + len, kFar);
+      for (int64_t z = 0; z < nl; ++z) {
+        const uint8_t* __restrict o = occ + z * plane + c0;
+        float* __restrict h = out + z * plane + c0;
+        for (int64_t c = 0; c < len; ++c) h[c] = step(o, c);
       }
-      std::fill(co, co + len, kInf);
-      std::fill(cf, cf + len, kInf);
+      std::fill(co, co + len, kFar);
+      std::fill(cf, cf + len, kFar);
       for (int64_t z = nl - 1; z >= 0; --z) {
-        const uint8_t* o = occ + z * plane + c0;
-        float* h = out + z * plane + c0;
+        const uint8_t* __restrict o = occ + z * plane + c0;
+        float* __restrict h = out + z * plane + c0;
         for (int64_t c = 0; c < len; ++c) {
-          const bool occupied = o[c] != 0;
-          float k;
-          if constexpr (kMode == ScanMode::kToOccupied) {
-            co[c] = occupied ? 0.0f : co[c] + 1.0f;
-            k = co[c];
-          } else if constexpr (kMode == ScanMode::kToFree) {
-            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
-            k = cf[c];
-          } else {
-            co[c] = occupied ? 0.0f : co[c] + 1.0f;
-            cf[c] = occupied ? cf[c] + 1.0f : 0.0f;
-            k = occupied ? cf[c] : co[c];
-          }
-          const double d = std::min(h[c], k);
-          h[c] = static_cast<float>(w2 * d * d);
+          const double d = std::min(h[c], step(o, c));
+          h[c] = static_cast<float>(w2 * d * d);  // kFar → +inf
         }
       }
     }
@@ -290,8 +280,7 @@ void prepare_out(const grid::OccupancyGrid<D>& occupancy, grid::Grid<float, D>* 
 
 // Runs the whole transform; `mode` selects the target (or the signed field).
 template <int D>
-void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode,
-               grid::Grid<float, D>* out) {
+void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode, grid::Grid<float, D>* out) {
   static_assert(D == 2 || D == 3, "EDT is instantiated for 2-D and 3-D grids");
   const grid::GridGeometry<D>& geo = occupancy.geometry();
   const Vec<D> w = geo.voxel_size_m;
@@ -319,7 +308,7 @@ void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode,
   if constexpr (D == 2) {
 #pragma omp parallel
     {
-      LineScratch s(max_n);
+      LineScratch s(max_n, 0);
 #pragma omp for schedule(static)
       for (int64_t y = 0; y < ny; ++y) axis0_row(h + y * nx, occ + y * nx, nx, w2x, is_signed, s);
     }
@@ -332,7 +321,7 @@ void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode,
       // Enough slices: both passes slice by slice while the slice is in cache.
 #pragma omp parallel
       {
-        LineScratch s(max_n);
+        LineScratch s(max_n, ny);
 #pragma omp for schedule(static)
         for (int64_t z = 0; z < nz; ++z) {
           float* hs = h + z * slice;
@@ -351,7 +340,7 @@ void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode,
       // Few slices: parallel over tiles, then over rows (same per-line work, same result).
 #pragma omp parallel
       {
-        LineScratch s(max_n);
+        LineScratch s(max_n, ny);
         if (ny > 1) {
 #pragma omp for schedule(static)
           for (int64_t i = 0; i < nz * n_tiles; ++i) {
