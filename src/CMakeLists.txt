@@ -1,12 +1,13 @@
 # One library, one folder per module under rhap/ (see DESIGN.md). New .cc files are picked up.
 file(GLOB_RECURSE RHAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rhap/*.cc)
+find_package(urdfdom REQUIRED)  # robot/urdf_robot.cc
 add_library(rhap ${RHAP_SOURCES})
 add_library(rhap::rhap ALIAS rhap)
 target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rhap PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
                            PRIVATE $<BUILD_INTERFACE:rhap_options> yaml-cpp opencv_core
-                                   opencv_imgproc opencv_imgcodecs)
+                                   opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model)
 set_target_properties(rhap PROPERTIES EXPORT_NAME rhap POSITION_INDEPENDENT_CODE ON)
 
 install(TARGETS rhap EXPORT rhapTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

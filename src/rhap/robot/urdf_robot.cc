@@ -1,0 +1,386 @@
+#include "rhap/robot/urdf_robot.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <urdf_parser/urdf_parser.h>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "rhap/core/error.h"
+
+namespace rhap::robot {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open " + what + " file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// ---- YAML helpers: every error names the file and the key path ----
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+void check_map_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
+                    const std::string& where) {
+  check(node.IsMap(), where, "expected a mapping with keys from {" + join(allowed) + "}");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw Error(where + ": unknown key '" + key + "' (allowed: " + join(allowed) + ")");
+    }
+  }
+}
+
+double as_double(const YAML::Node& node, const std::string& where) {
+  try {
+    check(node.IsScalar(), where, "expected a number");
+    const double v = node.as<double>();
+    check(std::isfinite(v), where, "expected a finite number");
+    return v;
+  } catch (const YAML::Exception&) {
+    throw Error(where + ": expected a number");
+  }
+}
+
+std::string as_string(const YAML::Node& node, const std::string& where) {
+  check(node.IsScalar(), where, "expected a string");
+  return node.as<std::string>();
+}
+
+std::vector<double> as_numbers(const YAML::Node& node, size_t n, const std::string& where) {
+  check(node.IsSequence() && node.size() == n, where,
+        "expected a list of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (size_t i = 0; i < n; ++i) {
+    out.push_back(as_double(node[i], where + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+const YAML::Node required(const YAML::Node& node, const std::string& key,
+                          const std::string& where) {
+  const YAML::Node child = node[key];
+  if (!child) throw Error(where + ": missing key '" + key + "'");
+  return child;
+}
+
+Pose3 to_pose(const urdf::Pose& pose) {
+  Pose3 T = Pose3::Identity();
+  const urdf::Rotation& r = pose.rotation;
+  T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  T.translation() = Vec3(pose.position.x, pose.position.y, pose.position.z);
+  return T;
+}
+
+}  // namespace
+
+UrdfRobot UrdfRobot::load(const std::string& urdf_path, const std::string& spheres_yaml_path) {
+  return parse(read_text(urdf_path, "URDF"), read_text(spheres_yaml_path, "sphere YAML"), urdf_path,
+               spheres_yaml_path);
+}
+
+UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spheres_yaml,
+                           const std::string& urdf_where, const std::string& yaml_where) {
+  // ---- URDF: the kinematic tree ----
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(urdf_xml);
+  } catch (const std::exception& e) {
+    throw Error(urdf_where + ": malformed URDF: " + e.what());
+  }
+  if (!model || !model->getRoot()) {
+    throw Error(urdf_where +
+                ": malformed URDF (urdfdom could not parse it; its reason is on stderr)");
+  }
+
+  UrdfRobot robot;
+  robot.name_ = model->getName();
+  std::map<std::string, int> joint_link;  // joint name → index of its child link
+  std::map<int, std::string> link_joint;  // child link index → joint name
+  std::map<int, urdf::JointConstSharedPtr> link_urdf_joint;
+  {
+    std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{model->getRoot(), -1}};
+    while (!stack.empty()) {
+      auto [link, parent] = stack.back();
+      stack.pop_back();
+      const int index = static_cast<int>(robot.links_.size());
+      Link L;
+      L.parent = parent;
+      if (parent >= 0) {
+        const urdf::JointConstSharedPtr& j = link->parent_joint;
+        const std::string jw = urdf_where + ": joint '" + j->name + "'";
+        switch (j->type) {
+          case urdf::Joint::REVOLUTE:
+          case urdf::Joint::CONTINUOUS:
+            L.kind = JointKind::kRevolute;
+            break;
+          case urdf::Joint::PRISMATIC:
+            L.kind = JointKind::kPrismatic;
+            break;
+          case urdf::Joint::FIXED:
+            L.kind = JointKind::kFixed;
+            break;
+          case urdf::Joint::FLOATING:
+          case urdf::Joint::PLANAR:
+          default:
+            throw Error(jw +
+                        ": unsupported joint type (floating/planar/unknown); allowed inside the "
+                        "tree: revolute, continuous, prismatic, fixed (a planar base is chosen "
+                        "in the sphere YAML with base: {type: planar})");
+        }
+        L.origin = to_pose(j->parent_to_joint_origin_transform);
+        if (L.kind != JointKind::kFixed) {
+          const Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
+          check(axis.allFinite() && axis.norm() > 1e-12, jw, "axis must be non-zero");
+          L.axis = axis.normalized();
+        }
+        joint_link[j->name] = index;
+        link_joint[index] = j->name;
+        link_urdf_joint[index] = j;
+      }
+      L.chain.push_back(index);
+      if (parent >= 0) {
+        const auto& pc = robot.links_[parent].chain;
+        L.chain.insert(L.chain.end(), pc.begin(), pc.end());
+      }
+      robot.links_.push_back(L);
+      robot.link_names_.push_back(link->name);
+      // Push children so that they pop in joint-name order.
+      std::vector<urdf::LinkConstSharedPtr> children(link->child_links.begin(),
+                                                     link->child_links.end());
+      std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) {
+        return a->parent_joint->name > b->parent_joint->name;
+      });
+      for (const auto& c : children) stack.push_back({c, index});
+    }
+  }
+
+  // ---- sphere YAML ----
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(spheres_yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(yaml_where + ": malformed YAML: " + e.what());
+  }
+  check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "spheres"}, yaml_where);
+  if (doc["name"]) robot.name_ = as_string(doc["name"], yaml_where + ": name");
+  if (doc["workspace_dim"]) {
+    const double wd = as_double(doc["workspace_dim"], yaml_where + ": workspace_dim");
+    check(wd == 2.0 || wd == 3.0, yaml_where + ": workspace_dim", "must be 2 or 3");
+    robot.workspace_dim_ = static_cast<int>(wd);
+  }
+
+  std::vector<std::string> base_names;
+  std::vector<double> base_vmax(3, kInf);
+  if (doc["base"]) {
+    const std::string bw = yaml_where + ": base";
+    const YAML::Node base = doc["base"];
+    check_map_keys(base, {"type", "joint_names", "velocity_max"}, bw);
+    const std::string type = as_string(required(base, "type", bw), bw + ".type");
+    if (type == "planar") {
+      robot.base_type_ = BaseType::kPlanarSE2;
+      robot.base_dof_ = 3;
+      base_names = {"x", "y", "theta"};
+      if (base["joint_names"]) {
+        const YAML::Node names = base["joint_names"];
+        check(names.IsSequence() && names.size() == 3, bw + ".joint_names",
+              "expected a list of 3 names");
+        for (int i = 0; i < 3; ++i) {
+          base_names[i] = as_string(names[i], bw + ".joint_names[" + std::to_string(i) + "]");
+        }
+      }
+      if (base["velocity_max"]) {
+        base_vmax = as_numbers(base["velocity_max"], 3, bw + ".velocity_max");
+      }
+    } else if (type == "fixed") {
+      check(!base["joint_names"] && !base["velocity_max"], bw,
+            "joint_names and velocity_max are for type: planar only");
+    } else {
+      throw Error(bw + ".type: unknown base type '" + type + "' (allowed: planar, fixed)");
+    }
+  }
+
+  // Active joints.
+  std::vector<int> active;  // link indices of the active joints, in q order
+  if (doc["joints"]) {
+    const std::string jw = yaml_where + ": joints";
+    const YAML::Node joints = doc["joints"];
+    check(joints.IsSequence(), jw, "expected a list of joint names");
+    std::set<std::string> seen;
+    for (size_t i = 0; i < joints.size(); ++i) {
+      const std::string w = jw + "[" + std::to_string(i) + "]";
+      const std::string name = as_string(joints[i], w);
+      check(seen.insert(name).second, w, "joint '" + name + "' is listed twice");
+      const auto it = joint_link.find(name);
+      check(it != joint_link.end(), w, "unknown joint '" + name + "' (not in " + urdf_where + ")");
+      const int li = it->second;
+      check(robot.links_[li].kind != JointKind::kFixed, w, "joint '" + name + "' is fixed");
+      check(!link_urdf_joint[li]->mimic, w,
+            "joint '" + name + "' is a mimic joint; list the joint it mimics instead");
+      active.push_back(li);
+    }
+  } else {
+    for (int li = 1; li < static_cast<int>(robot.links_.size()); ++li) {
+      if (robot.links_[li].kind != JointKind::kFixed && !link_urdf_joint[li]->mimic) {
+        active.push_back(li);
+      }
+    }
+  }
+  robot.dof_ = robot.base_dof_ + static_cast<int>(active.size());
+  for (size_t i = 0; i < active.size(); ++i) {
+    robot.links_[active[i]].q_index = robot.base_dof_ + static_cast<int>(i);
+  }
+  // Mimic joints follow their master (held at the offset when the master is not active).
+  for (int li = 1; li < static_cast<int>(robot.links_.size()); ++li) {
+    const auto& mimic = link_urdf_joint[li]->mimic;
+    if (!mimic || robot.links_[li].kind == JointKind::kFixed) continue;
+    const std::string w = urdf_where + ": joint '" + link_joint[li] + "'";
+    const auto it = joint_link.find(mimic->joint_name);
+    check(it != joint_link.end(), w, "mimics unknown joint '" + mimic->joint_name + "'");
+    check(!link_urdf_joint[it->second]->mimic, w, "mimics a mimic joint (chains unsupported)");
+    Link& L = robot.links_[li];
+    L.q_index = robot.links_[it->second].q_index;
+    L.multiplier = mimic->multiplier;
+    L.offset = mimic->offset;
+  }
+
+  // Names and limits.
+  robot.joint_names_ = base_names;
+  robot.limits_ = unbounded_limits(robot.dof_);
+  for (int i = 0; i < robot.base_dof_; ++i) robot.limits_.velocity_max[i] = base_vmax[i];
+  for (size_t i = 0; i < active.size(); ++i) {
+    const int qi = robot.base_dof_ + static_cast<int>(i);
+    const auto& j = link_urdf_joint[active[i]];
+    robot.joint_names_.push_back(j->name);
+    if (j->limits) {
+      if (j->type != urdf::Joint::CONTINUOUS) {
+        robot.limits_.lower[qi] = j->limits->lower;
+        robot.limits_.upper[qi] = j->limits->upper;
+      }
+      if (j->limits->velocity > 0.0) robot.limits_.velocity_max[qi] = j->limits->velocity;
+    }
+  }
+  robot.limits_ = complete_limits(robot.limits_, robot.dof_, urdf_where + " limits");
+
+  // Spheres.
+  const std::string sw = yaml_where + ": spheres";
+  const YAML::Node spheres = required(doc, "spheres", yaml_where);
+  check(spheres.IsSequence(), sw, "expected a list of {link, centre, radius}");
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const std::string w = sw + "[" + std::to_string(i) + "]";
+    const YAML::Node s = spheres[i];
+    check_map_keys(s, {"link", "centre", "radius"}, w);
+    const std::string link = as_string(required(s, "link", w), w + ".link");
+    const int li = robot.link_index(link);
+    check(li >= 0, w + ".link", "unknown link '" + link + "' (not in " + urdf_where + ")");
+    const std::vector<double> c = as_numbers(required(s, "centre", w), 3, w + ".centre");
+    const double r = as_double(required(s, "radius", w), w + ".radius");
+    check(r >= 0.0, w + ".radius", "must be >= 0, got " + std::to_string(r));
+    robot.spheres_.push_back(BodySphere{li, Vec3(c[0], c[1], c[2]), r});
+  }
+
+  // A planar robot must keep its spheres (and their motion) in z = 0.
+  if (robot.workspace_dim_ == 2) {
+    for (int trial = 0; trial < 2; ++trial) {
+      VecX q = VecX::Zero(robot.dof_);
+      for (int i = 0; trial == 1 && i < robot.dof_; ++i) {
+        q[i] = std::clamp(0.3 * (i + 1), robot.limits_.lower[i], robot.limits_.upper[i]);
+      }
+      std::vector<Vec3> centres;
+      std::vector<Mat3X> J;
+      robot.sphere_centres(q, &centres, &J);
+      for (size_t s = 0; s < centres.size(); ++s) {
+        check(std::abs(centres[s].z()) < 1e-9 && J[s].row(2).norm() < 1e-9, yaml_where,
+              "workspace_dim 2 but sphere " + std::to_string(s) + " leaves the z = 0 plane");
+      }
+    }
+  }
+  return robot;
+}
+
+int UrdfRobot::link_index(const std::string& name) const {
+  const auto it = std::find(link_names_.begin(), link_names_.end(), name);
+  return it == link_names_.end() ? -1 : static_cast<int>(it - link_names_.begin());
+}
+
+void UrdfRobot::frames(const VecX& q, std::vector<Pose3>* link_frames,
+                       std::vector<Pose3>* joint_frames) const {
+  link_frames->resize(links_.size());
+  joint_frames->resize(links_.size());
+  (*link_frames)[0] = base_dof_ == 3 ? planar_base_pose(q[0], q[1], q[2]) : Pose3::Identity();
+  (*joint_frames)[0] = (*link_frames)[0];
+  for (size_t i = 1; i < links_.size(); ++i) {
+    const Link& L = links_[i];
+    const Pose3 J = (*link_frames)[L.parent] * L.origin;
+    (*joint_frames)[i] = J;
+    const double v = (L.q_index >= 0 ? L.multiplier * q[L.q_index] : 0.0) + L.offset;
+    switch (L.kind) {
+      case JointKind::kRevolute: {
+        Pose3 M = Pose3::Identity();
+        M.linear() = Eigen::AngleAxisd(v, L.axis).toRotationMatrix();
+        (*link_frames)[i] = J * M;
+        break;
+      }
+      case JointKind::kPrismatic:
+        (*link_frames)[i] = J * translation(v * L.axis);
+        break;
+      default:
+        (*link_frames)[i] = J;
+    }
+  }
+}
+
+std::vector<Pose3> UrdfRobot::link_poses(const VecX& q) const {
+  check_configuration(q, dof_, name_);
+  std::vector<Pose3> link_frames, joint_frames;
+  frames(q, &link_frames, &joint_frames);
+  return link_frames;
+}
+
+void UrdfRobot::sphere_centres(const VecX& q, std::vector<Vec3>* centres,
+                               std::vector<Mat3X>* J_p_q) const {
+  check_configuration(q, dof_, name_);
+  std::vector<Pose3> link_frames, joint_frames;
+  frames(q, &link_frames, &joint_frames);
+  centres->resize(spheres_.size());
+  if (J_p_q) J_p_q->resize(spheres_.size());
+  for (size_t s = 0; s < spheres_.size(); ++s) {
+    const BodySphere& b = spheres_[s];
+    const Vec3 p = link_frames[b.link] * b.centre_m;
+    (*centres)[s] = p;
+    if (!J_p_q) continue;
+    Mat3X& J = (*J_p_q)[s];
+    J = Mat3X::Zero(3, dof_);
+    if (base_dof_ == 3) {
+      J(0, 0) = 1.0;
+      J(1, 1) = 1.0;
+      J.col(2) = Vec3(-(p.y() - q[1]), p.x() - q[0], 0.0);  // e_z × (p − (x, y, 0))
+    }
+    for (const int a : links_[b.link].chain) {
+      const Link& L = links_[a];
+      if (L.q_index < 0 || L.kind == JointKind::kRoot || L.kind == JointKind::kFixed) continue;
+      const Vec3 axis = joint_frames[a].linear() * L.axis;
+      if (L.kind == JointKind::kRevolute) {
+        J.col(L.q_index) += L.multiplier * axis.cross(p - joint_frames[a].translation());
+      } else {
+        J.col(L.q_index) += L.multiplier * axis;
+      }
+    }
+  }
+}
+
+}  // namespace rhap::robot
