@@ -17,5 +17,6 @@ Command add_edt(CLI::App& root);
 Command add_field(CLI::App& root);
 Command add_bench(CLI::App& root);
 Command add_demo(CLI::App& root);
+Command add_plan(CLI::App& root);
 
 }  // namespace rhap::cli

@@ -1,0 +1,106 @@
+#pragma once
+// GPMP2 (Mukadam et al. 2018) on rhap's factor graph: MAP trajectory of support states
+// x_k = [q_k; q̇_k] at t0 + k·Δt under
+//   start/goal priors + GP prior (constant velocity, Qc) + obstacle hinges at every state
+//   (+ check_inter GP-interpolated obstacle states per interval) + velocity/position limit hinges,
+// solved by Levenberg–Marquardt from a straight line, then checked densely for collisions and
+// velocity limits along the continuous trajectory. Obstacle factors of state k query the
+// (timed) field at state k's absolute time t0 + k·Δt.
+#include <memory>
+#include <string>
+
+#include "rhap/distance/field.h"
+#include "rhap/graph/factor_graph.h"
+#include "rhap/graph/levenberg_marquardt.h"
+#include "rhap/planning/obstacle_factor.h"
+#include "rhap/planning/trajectory.h"
+#include "rhap/robot/robot_model.h"
+
+namespace rhap::planning {
+
+struct PlannerParams {
+  double qc = 1.0;                  // isotropic power-spectral density Qc = qc·I of the GP prior
+  ObstacleCostParams obstacle;      // ε (epsilon_m) and σ_obs of the obstacle hinges
+  int check_inter = 0;              // GP-interpolated obstacle states per interval (0 = none)
+  double prior_sigma = 1e-4;        // σ of the start and goal priors on q and q̇
+  bool velocity_limits = true;      // velocity-limit hinges on every support state
+  int velocity_check_inter = 0;     // ... and on this many interpolated states per interval
+  bool position_limits = false;     // joint-position limit hinges (off in the original release)
+  double limit_sigma = 1e-3;        // σ of the limit hinges (GPMP2 default)
+  double limit_threshold_m = 1e-3;  // limit hinges start this far inside the limit (GPMP2)
+  int collision_check_inter = 10;   // dense check: states per interval for the final check
+  graph::LmParams lm;               // the solver (GTSAM-like defaults)
+
+  // The authors' HSR settings (reference §1.4): Qc 0.1·I, ε 0.5 m, σ_obs 0.1, prior σ 1e-4,
+  // velocity limits on (σ 1e-3), no interpolated factors, LM λ₀ 100, rel. tol 1e-2, 50 iterations.
+  static PlannerParams original_release();
+  // rhap's HSR preset: the original plus velocity limits on 4 interpolated states per interval, so
+  // limits hold along the continuous trajectory (see docs/planning.md for the evidence).
+  static PlannerParams rhap_hsr();
+  // GPMP2's 2-D point-robot example settings (issue 3): Qc = I, ε 0.2, σ_obs 0.1, check_inter 5.
+  static PlannerParams point2d_example();
+
+  // Throws rhap::Error naming the bad field.
+  void validate() const;
+};
+
+struct PlanRequest {
+  VecX start_q, goal_q;        // configurations (dof)
+  VecX start_v, goal_v;        // velocities; empty = zero
+  double total_time_s = 10.0;  // duration of the trajectory
+  int num_states = 20;         // support states including start and goal (>= 2)
+  double t0_s = 0.0;           // absolute time of the start state (fields are queried at it)
+};
+
+enum class PlanStatus {
+  kCollisionFree,     // solved; the dense check found no collision
+  kInCollision,       // solved, but the dense check found a collision: do not execute
+  kStartInCollision,  // the start itself is in collision (planned anyway; flagged)
+  kSolverFailed,      // the solver failed numerically; the trajectory is the best iterate
+};
+const char* to_string(PlanStatus s);
+
+// Dense check of a trajectory against the field and the robot's velocity limits.
+struct TrajectoryCheck {
+  bool collision_free = true;
+  double min_clearance_m = INFINITY;  // min over checked states and spheres of d − r
+  double first_collision_time_s = NAN;
+  double max_velocity_ratio = 0.0;  // max over checked states and joints of |q̇| / limit
+  int checked_states = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kSolverFailed;
+  std::string message;
+  Trajectory trajectory;
+  graph::SolveResult solve;
+  TrajectoryCheck check;
+  double build_ms = 0.0, solve_ms = 0.0, check_ms = 0.0, total_ms = 0.0;
+  bool collision_free() const { return status == PlanStatus::kCollisionFree; }
+};
+
+template <int D>
+class Planner {
+ public:
+  Planner(std::shared_ptr<const robot::RobotModel> robot,
+          std::shared_ptr<const distance::TimedField<D>> field, const PlannerParams& params);
+
+  // Plans from a straight line, or from `initial` (same number of states) when given.
+  // Throws rhap::Error on invalid requests (sizes, NaN, limits, times, state counts).
+  PlanResult plan(const PlanRequest& request, const Trajectory* initial = nullptr) const;
+
+  graph::FactorGraph build_graph(const PlanRequest& request) const;
+  TrajectoryCheck check_trajectory(const Trajectory& trajectory, int per_interval) const;
+  void validate(const PlanRequest& request) const;
+
+  const PlannerParams& params() const { return params_; }
+  const robot::RobotModel& robot() const { return *robot_; }
+
+ private:
+  std::shared_ptr<const robot::RobotModel> robot_;
+  std::shared_ptr<const distance::TimedField<D>> field_;
+  PlannerParams params_;
+  MatX Qc_;
+};
+
+}  // namespace rhap::planning

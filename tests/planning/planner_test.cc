@@ -1,0 +1,114 @@
+#include "rhap/planning/planner.h"
+
+#include <gtest/gtest.h>
+
+#include "rhap/core/error.h"
+#include "rhap/distance/grid_field.h"
+#include "rhap/io/scene.h"
+#include "rhap/robot/mobile_manipulator.h"
+#include "rhap/robot/point_robot.h"
+
+namespace rhap::planning {
+namespace {
+
+const std::string kScenes = std::string(RHAP_SOURCE_DIR) + "/examples/scenes/";
+
+std::shared_ptr<const distance::TimedField2> field2(const io::Scene& s) {
+  return std::make_shared<distance::StaticTimedField<2>>(
+      std::make_shared<distance::GridDistanceField2>(
+          distance::GridDistanceField2::from_occupancy(io::rasterise2(s))));
+}
+std::shared_ptr<const distance::TimedField3> field3(const io::Scene& s) {
+  return std::make_shared<distance::StaticTimedField<3>>(
+      std::make_shared<distance::GridDistanceField3>(
+          distance::GridDistanceField3::from_occupancy(io::rasterise3(s))));
+}
+
+TEST(Planner, Point2dBoxesIsCollisionFree) {
+  const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
+  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),
+                           PlannerParams::point2d_example());
+  for (int n : {20, 50, 100}) {
+    PlanRequest r{*s.start, *s.goal, {}, {}, *s.total_time_s, n, 0.0};
+    const PlanResult res = planner.plan(r);
+    EXPECT_EQ(res.status, PlanStatus::kCollisionFree) << n << ": " << res.message;
+    EXPECT_LT(res.solve.final_cost, res.solve.initial_cost);
+    EXPECT_GT(res.check.min_clearance_m, 0.0);
+    // Start and goal are met.
+    EXPECT_LT((res.trajectory.q(0) - *s.start).norm(), 1e-3);
+    EXPECT_LT((res.trajectory.q(n - 1) - *s.goal).norm(), 1e-3);
+  }
+}
+
+TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
+  const io::Scene s = io::read_scene(kScenes + "hsr_table_reach.yaml");
+  auto hsr = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  const auto f = field3(s);
+  for (const auto& [name, params] : {std::pair{"original", PlannerParams::original_release()},
+                                     std::pair{"rhap", PlannerParams::rhap_hsr()}}) {
+    const Planner<3> planner(hsr, f, params);
+    PlanRequest r{*s.start, *s.goal, {}, {}, 0.0, 20, 0.0};
+    r.total_time_s = *s.total_time_s;
+    const PlanResult res = planner.plan(r);
+    EXPECT_EQ(res.status, PlanStatus::kCollisionFree) << name << ": " << res.message;
+    std::cout << name << ": " << res.message << ", iterations " << res.solve.iterations
+              << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
+              << res.solve_ms << " ms\n";
+    if (std::string(name) == "rhap") EXPECT_LE(res.check.max_velocity_ratio, 1.05);
+  }
+}
+
+TEST(Planner, BadRequestsAreRejected) {
+  const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
+  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),
+                           PlannerParams::point2d_example());
+  PlanRequest ok{*s.start, *s.goal, {}, {}, 10.0, 20, 0.0};
+  PlanRequest r = ok;
+  r.start_q = VecX::Zero(3);
+  EXPECT_THROW(planner.plan(r), Error);
+  r = ok;
+  r.goal_q[1] = NAN;
+  EXPECT_THROW(planner.plan(r), Error);
+  r = ok;
+  r.total_time_s = 0;
+  EXPECT_THROW(planner.plan(r), Error);
+  r = ok;
+  r.num_states = 1;
+  EXPECT_THROW(planner.plan(r), Error);
+  // Joint limits.
+  auto hsr = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  const Planner<3> hp(hsr, field3(io::read_scene(kScenes + "hsr_table_reach.yaml")),
+                      PlannerParams::original_release());
+  PlanRequest h{VecX::Zero(8), VecX::Zero(8), {}, {}, 5.0, 10, 0.0};
+  h.goal_q[3] = 2.0;  // arm lift beyond 0.69 m
+  try {
+    hp.plan(h);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("arm_lift"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Planner, StartInCollisionIsReported) {
+  const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
+  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),
+                           PlannerParams::point2d_example());
+  PlanRequest r{(VecX(2) << 1.6, 1.2).finished(), *s.goal, {}, {}, 10.0, 20, 0.0};
+  const PlanResult res = planner.plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kStartInCollision);
+  EXPECT_FALSE(res.collision_free());
+}
+
+TEST(Planner, UnreachableGoalIsFlagged) {
+  const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
+  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),
+                           PlannerParams::point2d_example());
+  // The goal is inside a box: the trajectory must end in collision and say so.
+  PlanRequest r{*s.start, (VecX(2) << 3.8, 3.4).finished(), {}, {}, 10.0, 20, 0.0};
+  const PlanResult res = planner.plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kInCollision) << res.message;
+  EXPECT_FALSE(res.check.collision_free);
+}
+
+}  // namespace
+}  // namespace rhap::planning
