@@ -1,12 +1,13 @@
 # Unit tests mirror src/rhap/<module>/; one binary, every *_test.cc picked up.
 find_package(GTest REQUIRED)
+find_package(Ceres REQUIRED)  # oracle/peer in tests only (tests/support/ceres_bridge.h)
 find_package(Python3 COMPONENTS Interpreter)
 include(GoogleTest)
 file(GLOB_RECURSE RHAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 file(GLOB RHAP_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
 add_executable(rhap_tests ${RHAP_TEST_SOURCES} ${RHAP_TEST_SUPPORT})
 target_include_directories(rhap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(rhap_tests PRIVATE rhap rhap_baselines rhap_options GTest::gtest_main)
+target_link_libraries(rhap_tests PRIVATE rhap rhap_baselines rhap_options GTest::gtest_main Ceres::ceres)
 target_compile_definitions(rhap_tests PRIVATE RHAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               RHAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(rhap_tests DISCOVERY_TIMEOUT 60)
