@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "rhap/core/rng.h"
@@ -174,14 +175,36 @@ void BM_SolveLm(benchmark::State& state) {
   for (auto _ : state) {
     v = ch.initial;
     r = solve_lm(ch.graph, &v, LmParams{}, &ws);
-    benchmark::DoNotOptimize(r.final_cost);
+    benchmark::DoNotOptimize(v.at(0).data());  // (a double here trips a libbenchmark 1.7 bug)
   }
   state.counters["iterations"] = r.iterations;
-  state.counters["final_cost"] = r.final_cost;
+  state.SetLabel("final_cost=" + std::to_string(r.final_cost));
   state.counters["factors"] = ch.graph.size();
   if (!r.ok()) state.SkipWithError(r.message.c_str());
 }
 BENCHMARK(BM_SolveLm)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMicrosecond);
+
+// The same with LmParams::gpmp2_original() (λ₀ = 100, relative tolerance 1e-2, 50 iterations).
+void BM_SolveLmGpmp2Preset(benchmark::State& state) {
+  const Chain ch = make_chain(static_cast<int>(state.range(0)));
+  SolverWorkspace ws;
+  Values v;
+  SolveResult r;
+  const LmParams params = LmParams::gpmp2_original();
+  for (auto _ : state) {
+    v = ch.initial;
+    r = solve_lm(ch.graph, &v, params, &ws);
+    benchmark::DoNotOptimize(v.at(0).data());  // (a double here trips a libbenchmark 1.7 bug)
+  }
+  state.counters["iterations"] = r.iterations;
+  state.SetLabel("final_cost=" + std::to_string(r.final_cost));
+}
+BENCHMARK(BM_SolveLmGpmp2Preset)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->Arg(160)
+    ->Unit(benchmark::kMicrosecond);
 
 #ifdef RHAP_HAVE_CERES
 void BM_CeresLm(benchmark::State& state) {
@@ -198,10 +221,10 @@ void BM_CeresLm(benchmark::State& state) {
   for (auto _ : state) {
     problem.set_values(ch.initial);
     ceres::Solve(opt, &problem.problem(), &summary);
-    benchmark::DoNotOptimize(summary.final_cost);
+    benchmark::ClobberMemory();
   }
   state.counters["iterations"] = static_cast<double>(summary.iterations.size() - 1);
-  state.counters["final_cost"] = summary.final_cost;
+  state.SetLabel("final_cost=" + std::to_string(summary.final_cost));
   state.counters["factors"] = ch.graph.size();
 }
 BENCHMARK(BM_CeresLm)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMicrosecond);

@@ -1,6 +1,7 @@
 #include "rhap/graph/factor_graph.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -121,6 +122,7 @@ double FactorGraph::cost(const Values& values) const {
 }
 
 double FactorGraph::cost(const Values& values, NormalEquations* ne, int* bad_factor) const {
+  assert(ne->e_.size() == factors_.size() && "NormalEquations::setup() first");
   *bad_factor = -1;
   double c = 0.0;
   for (int i = 0; i < size(); ++i) {
