@@ -19,6 +19,7 @@ Command add_bench(CLI::App& root) {
   dist->add_option("--threads", o->threads, "threads for the parallel rows (0 = all)")
       ->default_val(0)
       ->check(CLI::NonNegativeNumber);
+  dist->add_option("--only", o->only, "run one group: edt3d, edt2d or composite");
   dist->add_option("--budget-ms", o->budget_ms, "time spent per case (>= 3 repetitions)")
       ->default_val(800.0)
       ->check(CLI::PositiveNumber);

@@ -9,6 +9,7 @@
 #include "baselines/edt_baseline.h"
 #include "baselines/opencv_edt.h"
 #include "baselines/scenes.h"
+#include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
 #include "rhap/core/rng.h"
 #include "rhap/distance/composite.h"
@@ -255,9 +256,12 @@ DistanceBenchReport run_distance_bench(const DistanceBenchOptions& options) {
   DistanceBenchReport report;
   Runner r{options, options.threads > 0 ? options.threads : num_threads(), report};
   report.threads = r.threads;
-  bench_edt3d(r);
-  bench_edt2d(r);
-  bench_composite(r);
+  const std::string& only = options.only;
+  check(only.empty() || only == "edt3d" || only == "edt2d" || only == "composite", "bench distance",
+        "--only must be edt3d, edt2d or composite, not '" + only + "'");
+  if (only.empty() || only == "edt3d") bench_edt3d(r);
+  if (only.empty() || only == "edt2d") bench_edt2d(r);
+  if (only.empty() || only == "composite") bench_composite(r);
   return report;
 }
 

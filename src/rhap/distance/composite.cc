@@ -76,16 +76,39 @@ void composite_cylinder(const grid::GridGeometry3& g, const VerticalCylinder& c,
       (*radial)[y * nx + x] = static_cast<float>(std::sqrt(px * px + py * py) - c.radius_m);
     }
   }
+  // Columns whose radial distance alone exceeds the truncation cannot change (the bounding box's
+  // corners): mark them so the z loop skips them.
+  const float skip = static_cast<float>(truncation_m);
+  std::vector<int64_t> span(static_cast<size_t>(2 * ny));  // per row: [first, end) within reach
+  for (int64_t y = 0; y < ny; ++y) {
+    const float* rad = radial->data() + y * nx;
+    int64_t x0 = 0, x1 = nx;
+    while (x0 < nx && rad[x0] > skip) ++x0;
+    while (x1 > x0 && rad[x1 - 1] > skip) --x1;
+    span[2 * y] = x0;
+    span[2 * y + 1] = x1;
+  }
   const double z_mid = c.base_z_m + 0.5 * c.height_m;
   const int64_t sx = g.size.x(), sxy = g.size.x() * g.size.y();
   for (int64_t z = first[2]; z <= last[2]; ++z) {
     const float zeta = static_cast<float>(
         std::abs(g.origin_m.z() + z * g.voxel_size_m.z() - z_mid) - 0.5 * c.height_m);
     const float zeta_out = std::max(zeta, 0.0f);
+    if (zeta <= 0.0f) {
+      // Within the cylinder's height band the distance is max(ρ, ζ): no square root.
+      for (int64_t y = 0; y < ny; ++y) {
+        float* row = dst + z * sxy + (first[1] + y) * sx + first[0];
+        const float* rad = radial->data() + y * nx;
+        for (int64_t x = span[2 * y]; x < span[2 * y + 1]; ++x) {
+          row[x] = std::min(row[x], std::max(rad[x], zeta));
+        }
+      }
+      continue;
+    }
     for (int64_t y = 0; y < ny; ++y) {
       float* row = dst + z * sxy + (first[1] + y) * sx + first[0];
       const float* rad = radial->data() + y * nx;
-      for (int64_t x = 0; x < nx; ++x) {
+      for (int64_t x = span[2 * y]; x < span[2 * y + 1]; ++x) {
         const float rho = rad[x];
         const float ro = std::max(rho, 0.0f);
         const float d =

@@ -322,7 +322,9 @@ void transform(const grid::OccupancyGrid<D>& occupancy, ScanMode mode, grid::Gri
 #pragma omp parallel
       {
         LineScratch s(max_n, ny);
-#pragma omp for schedule(static)
+        // Dynamic: slices differ in work (furniture near the floor, empty space above); each
+        // slice is computed the same way whichever thread takes it.
+#pragma omp for schedule(dynamic, 1)
         for (int64_t z = 0; z < nz; ++z) {
           float* hs = h + z * slice;
           const uint8_t* os = occ + z * slice;

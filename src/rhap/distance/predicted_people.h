@@ -24,7 +24,7 @@ struct CompositeParams {
   PersonModel person;              // the primitive composited at each predicted position
   // Materialised fields only: the min with a person's cylinder is taken within this distance of
   // it; the field is exact wherever it is <= truncation_m (choose >= ε + largest sphere radius).
-  double truncation_m = 1.5;
+  double truncation_m = 1.0;
 
   // Throws rhap::Error naming the bad field.
   void validate() const;
