@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "suites/distance_suite.h"
+#include "suites/plan_suite.h"
 
 namespace rhap::cli {
 
@@ -23,7 +24,28 @@ Command add_bench(CLI::App& root) {
   dist->add_option("--budget-ms", o->budget_ms, "time spent per case (>= 3 repetitions)")
       ->default_val(800.0)
       ->check(CLI::PositiveNumber);
-  return {app, [o, json] {
+  auto po = std::make_shared<bench::PlanBenchOptions>();
+  po->scenes_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenes";
+  CLI::App* plan = app->add_subcommand(
+      "plan", "GPMP2 solves with rhap's LM and with Ceres on identical problems (one core)");
+  plan->add_flag("--json", *json, "print the results as JSON on stdout");
+  plan->add_flag("--quick", po->quick, "N = 20 only");
+  plan->add_option("--scenes", po->scenes_dir, "folder with the example scenes")
+      ->capture_default_str();
+  plan->add_option("--budget-ms", po->budget_ms, "time per case (>= 5 repetitions)")
+      ->default_val(500.0)
+      ->check(CLI::PositiveNumber);
+  return {app, [o, po, json, plan] {
+            if (plan->parsed()) {
+              po->progress = [](const std::string& w) { std::cerr << "bench: " << w << "\n"; };
+              const auto rows = bench::run_plan_bench(*po);
+              if (*json) {
+                std::cout << bench::to_json(rows).dump(2) << "\n";
+              } else {
+                std::cout << bench::format_table(rows);
+              }
+              return 0;
+            }
             o->progress = [](const std::string& what) { std::cerr << "bench: " << what << "\n"; };
             const bench::DistanceBenchReport report = bench::run_distance_bench(*o);
             if (*json) {

@@ -173,17 +173,41 @@ int FactorGraph::linearize(const Values& values, NormalEquations* ne) const {
     check_sizes(*this, i, values, e, &J);
     if (!all_finite(e, J)) return i;
     ne->cost_ += 0.5 * e.squaredNorm();
+    // Rows that contribute: a row with zero residual and zero Jacobian adds nothing to H or g,
+    // and hinge factors (obstacles, limits) are inactive on most rows, so those are dropped first.
+    std::vector<int>& rows = ne->rows_;
+    rows.clear();
+    for (int r = 0; r < e.size(); ++r) {
+      bool nz = e[r] != 0.0;
+      for (int a = 0; a < m && !nz; ++a) nz = J[a].row(r).squaredNorm() != 0.0;
+      if (nz) rows.push_back(r);
+    }
+    if (rows.empty()) continue;
+    const std::vector<MatX>* Jr = &J;
+    const VecX* er = &e;
+    if (rows.size() < static_cast<size_t>(e.size())) {
+      const int nr = static_cast<int>(rows.size());
+      if (ne->Jc_.size() < static_cast<size_t>(m)) ne->Jc_.resize(m);
+      for (int a = 0; a < m; ++a) {
+        ne->Jc_[a].resize(nr, J[a].cols());
+        for (int r = 0; r < nr; ++r) ne->Jc_[a].row(r) = J[a].row(rows[r]);
+      }
+      ne->ec_.resize(nr);
+      for (int r = 0; r < nr; ++r) ne->ec_[r] = e[rows[r]];
+      Jr = &ne->Jc_;
+      er = &ne->ec_;
+    }
     const std::vector<int>& slots = ne->factor_slots_[i];
     if (ne->nz_cols_.size() < static_cast<size_t>(m)) ne->nz_cols_.resize(m);
-    for (int a = 0; a < m; ++a) nonzero_columns(J[a], &ne->nz_cols_[a]);
+    for (int a = 0; a < m; ++a) nonzero_columns((*Jr)[a], &ne->nz_cols_[a]);
     for (int a = 0; a < m; ++a) {
       const int ka = keys[a];
       double* g = ne->g_.data() + ne->var_offsets_[ka];
-      for (int c : ne->nz_cols_[a]) g[c] += J[a].col(c).dot(e);
+      for (int c : ne->nz_cols_[a]) g[c] += (*Jr)[a].col(c).dot(*er);
       for (int b = 0; b < m; ++b) {
         const int s = slots[a * m + b];
         if (s >= 0) {
-          add_jtj(J[a], ne->nz_cols_[a], J[b], ne->nz_cols_[b], a == b, &ne->blocks_[s]);
+          add_jtj((*Jr)[a], ne->nz_cols_[a], (*Jr)[b], ne->nz_cols_[b], a == b, &ne->blocks_[s]);
         }
       }
     }

@@ -109,6 +109,9 @@ class NormalEquations {
   std::vector<std::vector<MatX>> J_;
   std::vector<const VecX*> x_;
   std::vector<std::vector<int>> nz_cols_;  // non-zero columns of each Jacobian (scratch)
+  std::vector<int> rows_;                  // contributing rows of the current factor (scratch)
+  std::vector<MatX> Jc_;                   // its Jacobians restricted to those rows (scratch)
+  VecX ec_;                                // its residual restricted to those rows (scratch)
 };
 
 }  // namespace rhap::graph

@@ -12,8 +12,8 @@ void sphere_hinges(const robot::RobotModel& robot, const distance::TimedField<D>
                    double epsilon_m, const VecX& q, VecX* h, MatX* J_h_q, VecX* distances_m) {
   const auto& spheres = robot.spheres();
   const int n = static_cast<int>(spheres.size());
-  std::vector<Vec3> centres;
-  std::vector<robot::Mat3X> J_p_q;
+  thread_local std::vector<Vec3> centres;  // scratch reused across calls (no allocation)
+  thread_local std::vector<robot::Mat3X> J_p_q;
   robot.sphere_centres(q, &centres, J_h_q ? &J_p_q : nullptr);
   h->resize(n);
   if (J_h_q) J_h_q->setZero(n, robot.dof());
@@ -59,12 +59,13 @@ template <int D>
 void ObstacleFactor<D>::evaluate(const std::vector<const VecX*>& x, VecX* e,
                                  std::vector<MatX>* J) const {
   const int dof = robot_->dof();
-  const VecX q = x[0]->head(dof);
+  thread_local VecX q;
+  thread_local MatX J_e_q;
+  q = x[0]->head(dof);
   if (!J) {
     evaluate_q(q, e, nullptr);
     return;
   }
-  MatX J_e_q;
   evaluate_q(q, e, &J_e_q);
   MatX& Jx = (*J)[0];
   Jx.setZero(dim(), 2 * dof);

@@ -59,9 +59,10 @@ void MobileManipulator::sphere_centres(const VecX& q, std::vector<Vec3>* centres
                                        std::vector<Mat3X>* J_p_q) const {
   check_configuration(q, dof_, params_.name);
   Pose3 arm_base;
-  std::vector<Pose3> all;
+  // Scratch reused across calls (this runs for every obstacle factor in every LM iteration).
+  thread_local std::vector<Pose3> all, arm_frames;
   frames(q, &arm_base, &all);
-  const std::vector<Pose3> arm_frames(all.begin() + 2, all.end());
+  arm_frames.assign(all.begin() + 2, all.end());
   const auto& spheres = params_.spheres;
   centres->resize(spheres.size());
   if (J_p_q) J_p_q->resize(spheres.size());
@@ -71,7 +72,7 @@ void MobileManipulator::sphere_centres(const VecX& q, std::vector<Vec3>* centres
     (*centres)[s] = p;
     if (!J_p_q) continue;
     Mat3X& J = (*J_p_q)[s];
-    J = Mat3X::Zero(3, dof_);
+    J.setZero(3, dof_);
     J(0, 0) = 1.0;
     J(1, 1) = 1.0;
     J.col(2) = Vec3(-(p.y() - q[1]), p.x() - q[0], 0.0);  // e_z × (p − (x, y, 0))
