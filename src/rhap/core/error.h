@@ -16,4 +16,10 @@ inline void check(bool ok, const std::string& where, const std::string& what) {
   if (!ok) throw Error(where + ": " + what);
 }
 
+// Shortest round-trip text of a number, for messages.
+std::string format_number(double v);
+// Parameter checks shared by the params structs' validate(): "<where>: <name> = <v> must be …".
+void check_positive(double v, const std::string& where, const char* name);      // finite, > 0
+void check_non_negative(double v, const std::string& where, const char* name);  // finite, >= 0
+
 }  // namespace rhap

@@ -9,25 +9,14 @@
 namespace rhap::prediction {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
+std::string fmt(double v) { return format_number(v); }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 }  // namespace
 
 void GoalMapParams::validate(const std::string& where) const {
-  auto positive = [&](double v, const char* name) {
-    check(std::isfinite(v) && v > 0.0, where,
-          std::string(name) + " = " + fmt(v) + " must be finite and > 0");
-  };
-  auto non_negative = [&](double v, const char* name) {
-    check(std::isfinite(v) && v >= 0.0, where,
-          std::string(name) + " = " + fmt(v) + " must be finite and >= 0");
-  };
+  auto positive = [&](double v, const char* name) { check_positive(v, where, name); };
+  auto non_negative = [&](double v, const char* name) { check_non_negative(v, where, name); };
   positive(cell_size_m, "cell_size_m");
   positive(speed_threshold_mps, "speed_threshold_mps");
   check(std::isfinite(goal_fraction) && goal_fraction >= 0.0 && goal_fraction < 1.0, where,

@@ -11,23 +11,12 @@ namespace {
 
 constexpr double kTimeSlack_s = 1e-9;  // end-point tolerance of resampling times
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
+std::string fmt(double v) { return format_number(v); }
 }  // namespace
 
 void TrackParams::validate(const std::string& where) const {
-  auto positive = [&](double v, const char* name) {
-    check(std::isfinite(v) && v > 0.0, where,
-          std::string(name) + " = " + fmt(v) + " must be finite and > 0");
-  };
-  auto non_negative = [&](double v, const char* name) {
-    check(std::isfinite(v) && v >= 0.0, where,
-          std::string(name) + " = " + fmt(v) + " must be finite and >= 0");
-  };
+  auto positive = [&](double v, const char* name) { check_positive(v, where, name); };
+  auto non_negative = [&](double v, const char* name) { check_non_negative(v, where, name); };
   positive(window_s, "window_s");
   positive(velocity_window_s, "velocity_window_s");
   check(!std::isnan(velocity_time_constant_s) && velocity_time_constant_s > 0.0, where,
