@@ -3,16 +3,9 @@
 #include <cmath>
 
 #include "rhap/core/error.h"
+#include "rhap/gp/se2.h"
 
 namespace rhap::planning {
-
-double wrap_angle(double a) {
-  const double two_pi = 2.0 * M_PI;
-  double w = std::fmod(a + M_PI, two_pi);
-  if (w < 0.0) w += two_pi;
-  w -= M_PI;
-  return w == -M_PI ? M_PI : w;
-}
 
 namespace {
 int prior_dim(const VecX& q, double sq, double sv) {
@@ -44,7 +37,7 @@ void StatePriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
   int row = 0;
   if (sigma_q_ > 0) {
     VecX dq = x[0]->head(dof) - q_mean_;
-    if (wrap_ >= 0) dq[wrap_] = wrap_angle(dq[wrap_]);
+    if (wrap_ >= 0) dq[wrap_] = gp::se2::wrap_angle(dq[wrap_]);
     e->segment(row, dof) = dq / sigma_q_;
     if (J) (*J)[0].block(row, 0, dof, dof).diagonal().setConstant(1.0 / sigma_q_);
     row += dof;

@@ -23,7 +23,4 @@ class StatePriorFactor final : public graph::Factor {
   int wrap_;
 };
 
-// Angle wrapped to (−π, π].
-double wrap_angle(double a);
-
 }  // namespace rhap::planning

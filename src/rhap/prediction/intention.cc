@@ -14,11 +14,6 @@ bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y())
 
 }  // namespace
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * M_PI);  // [−π, π]
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
-}
-
 void IntentionParams::validate(const std::string& where) const {
   check(std::isfinite(lambda_per_rad) && lambda_per_rad >= 0.0, where,
         "lambda_per_rad = " + fmt(lambda_per_rad) + " must be finite and >= 0");

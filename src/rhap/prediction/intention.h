@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rhap/core/types.h"
+#include "rhap/gp/se2.h"
 #include "rhap/prediction/scene.h"
 
 namespace rhap::prediction {
@@ -70,6 +71,6 @@ class IntentionRecogniser {
 };
 
 // Angle wrapped to (−π, π].
-double wrap_angle(double a_rad);
+inline double wrap_angle(double a_rad) { return gp::se2::wrap_angle(a_rad); }
 
 }  // namespace rhap::prediction

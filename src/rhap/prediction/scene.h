@@ -25,11 +25,11 @@ struct PointObstacle {
 };
 
 struct PredictionScene {
-  double dt_s = 0.4;                   // spacing of observed (and predicted) samples
-  double t_now_s = 0.0;                // absolute time of the last observed sample
-  std::vector<ObservedTrack> people;   // everyone observed
-  std::vector<Vec2> goals_m;           // candidate destinations (may be empty)
-  std::vector<double> goal_prior;      // p(G = g_k), same size as goals_m (empty = uniform)
+  double dt_s = 0.4;                  // spacing of observed (and predicted) samples
+  double t_now_s = 0.0;               // absolute time of the last observed sample
+  std::vector<ObservedTrack> people;  // everyone observed
+  std::vector<Vec2> goals_m;          // candidate destinations (may be empty)
+  std::vector<double> goal_prior;     // p(G = g_k), same size as goals_m (empty = uniform)
   std::shared_ptr<const distance::DistanceField2> obstacles;  // 2-D signed field (may be null)
   std::vector<PointObstacle> point_obstacles;                 // ATLAS obstacles.txt (may be empty)
   // The robot's positions at t_now + k·dt, k = 0, 1, … (empty when there is no robot).
