@@ -17,6 +17,7 @@
 #include "rhap/graph/linear_solver.h"
 #include "rhap/graph/noise.h"
 #ifdef RHAP_HAVE_CERES
+#include "../tests/graph/graph_test_problems.h"
 #include "../tests/support/ceres_bridge.h"
 #endif
 
@@ -29,22 +30,6 @@ using namespace rhap::graph;
 constexpr int kDof = 8;
 constexpr int kState = 2 * kDof;
 constexpr int kSpheres = 22;
-
-class Prior : public Factor {
- public:
-  Prior(int key, VecX z, double sigma)
-      : Factor({key}, kState), z_(std::move(z)), noise_(GaussianNoise::isotropic(kState, sigma)) {}
-  void evaluate(const std::vector<const VecX*>& x, VecX* e, std::vector<MatX>* J) const override {
-    *e = *x[0] - z_;
-    noise_.whiten_in_place(e);
-    if (J) (*J)[0] = noise_.sqrt_information();
-  }
-  std::string name() const override { return "prior"; }
-
- private:
-  VecX z_;
-  GaussianNoise noise_;
-};
 
 // e = R (Φ x_i − x_j), RᵀR = Q(Δt)⁻¹.
 class GpPrior : public Factor {
@@ -155,8 +140,10 @@ Chain make_chain(int n) {
     c.push_back((*A)[s] * qmid +
                 rhap::Vec3(rng.normal(0, 0.3), rng.normal(0, 0.3), rng.normal(0, 0.3)));
   }
-  ch.graph.add(std::make_shared<Prior>(0, start, 1e-3));
-  ch.graph.add(std::make_shared<Prior>(n - 1, goal, 1e-3));
+  ch.graph.add(
+      std::make_shared<test::PriorFactor>(0, start, GaussianNoise::isotropic(kState, 1e-3)));
+  ch.graph.add(
+      std::make_shared<test::PriorFactor>(n - 1, goal, GaussianNoise::isotropic(kState, 1e-3)));
   for (int i = 0; i < n; ++i) {
     ch.graph.add(std::make_shared<Spheres>(std::vector<int>{i}, A, c, dt));
     if (i + 1 < n) {

@@ -4,6 +4,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/planning/interpolation.h"
+#include "rhap/planning/limit_factor.h"
 
 namespace rhap::planning {
 
@@ -74,15 +75,8 @@ void InterpolatedVelocityLimitFactor::evaluate(const std::vector<const VecX*>& x
     (*J)[1].setZero(d, 2 * d);
   }
   for (int j = 0; j < d; ++j) {
-    const double lim = velocity_max_[j] - threshold_;
     double sign = 0.0;
-    if (v[j] > lim) {
-      (*e)[j] = (v[j] - lim) / sigma_;
-      sign = 1.0;
-    } else if (v[j] < -lim) {
-      (*e)[j] = (-lim - v[j]) / sigma_;
-      sign = -1.0;
-    }
+    (*e)[j] = limit_hinge(v[j], -velocity_max_[j], velocity_max_[j], threshold_, &sign) / sigma_;
     if (J && sign != 0.0) {
       (*J)[0].row(j) = sign / sigma_ * J_v_xi.row(j);
       (*J)[1].row(j) = sign / sigma_ * J_v_xj.row(j);

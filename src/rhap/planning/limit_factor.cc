@@ -28,14 +28,9 @@ void LimitFactor::evaluate(const std::vector<const VecX*>& x, VecX* e, std::vect
   e->setZero(dof);
   if (J) (*J)[0].setZero(dof, 2 * dof);
   for (int j = 0; j < dof; ++j) {
-    const double p = (*x[0])[offset + j];
-    if (p < lower_[j] + threshold_) {
-      (*e)[j] = (lower_[j] + threshold_ - p) / sigma_;
-      if (J) (*J)[0](j, offset + j) = -1.0 / sigma_;
-    } else if (p > upper_[j] - threshold_) {
-      (*e)[j] = (p - upper_[j] + threshold_) / sigma_;
-      if (J) (*J)[0](j, offset + j) = 1.0 / sigma_;
-    }
+    double dh_dp = 0.0;
+    (*e)[j] = limit_hinge((*x[0])[offset + j], lower_[j], upper_[j], threshold_, &dh_dp) / sigma_;
+    if (J) (*J)[0](j, offset + j) = dh_dp / sigma_;
   }
 }
 

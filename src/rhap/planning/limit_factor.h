@@ -8,6 +8,20 @@
 
 namespace rhap::planning {
 
+// The hinge above for one coordinate p (unwhitened), with dh/dp ∈ {−1, 0, +1}.
+inline double limit_hinge(double p, double lo, double hi, double threshold, double* dh_dp) {
+  if (p < lo + threshold) {
+    *dh_dp = -1.0;
+    return lo + threshold - p;
+  }
+  if (p > hi - threshold) {
+    *dh_dp = 1.0;
+    return p - hi + threshold;
+  }
+  *dh_dp = 0.0;
+  return 0.0;
+}
+
 class LimitFactor final : public graph::Factor {
  public:
   enum class Part { kPosition, kVelocity };
