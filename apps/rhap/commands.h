@@ -18,5 +18,6 @@ Command add_field(CLI::App& root);
 Command add_bench(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_plan(CLI::App& root);
+Command add_predict(CLI::App& root);
 
 }  // namespace rhap::cli

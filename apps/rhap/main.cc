@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   std::vector<rhap::cli::Command> commands = {
       rhap::cli::add_demo(root), rhap::cli::add_edt(root),   rhap::cli::add_field(root),
-      rhap::cli::add_plan(root), rhap::cli::add_bench(root),
+      rhap::cli::add_plan(root), rhap::cli::add_bench(root), rhap::cli::add_predict(root),
   };
   try {
     root.parse(argc, argv);

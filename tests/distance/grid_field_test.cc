@@ -91,6 +91,32 @@ TEST(GridField, OutsideTheMapFallsOffAndPointsBackInside) {
               1e-8);
 }
 
+TEST(GridField, OutsideFreeGrowsAndPointsAway) {
+  const auto g = grid::GridGeometry3::make(Vec3i(10, 10, 10), Vec3::Zero(), 0.1);
+  const GridDistanceField3 field(affine_grid(g, Vec3(0, 0, 0), 2.0), Outside::kFree);
+  EXPECT_EQ(field.outside(), Outside::kFree);
+  Vec3 J;
+  double d = field.distance(Vec3(1.4, 0.5, 0.5), &J);
+  EXPECT_NEAR(d, 2.5, 1e-9);
+  EXPECT_TRUE(J.isApprox(Vec3(1, 0, 0)));
+  d = field.distance(Vec3(-0.3, -0.4, 0.5), &J);
+  EXPECT_NEAR(d, 2.5, 1e-9);
+  EXPECT_TRUE(J.isApprox(Vec3(-0.6, -0.8, 0)));
+  // Inside it is the same field as kRepel; continuous across the boundary.
+  const GridDistanceField3 repel(affine_grid(g, Vec3(0, 0, 0), 2.0));
+  EXPECT_EQ(field.distance(Vec3(0.4, 0.5, 0.6)), repel.distance(Vec3(0.4, 0.5, 0.6)));
+  EXPECT_NEAR(field.distance(Vec3(0.9 + 1e-9, 0.5, 0.5)), field.distance(Vec3(0.9, 0.5, 0.5)),
+              1e-8);
+  // The numeric gradient agrees beyond the edge.
+  const Vec3 p(1.3, 1.2, 0.4);
+  field.distance(p, &J);
+  for (int a = 0; a < 3; ++a) {
+    Vec3 dp = Vec3::Zero();
+    dp[a] = 1e-6;
+    EXPECT_NEAR((field.distance(p + dp) - field.distance(p - dp)) / 2e-6, J[a], 1e-6);
+  }
+}
+
 TEST(GridField, EmptyMapIsInfinitelyFarWithZeroGradient) {
   grid::OccupancyGrid3 occ(grid::GridGeometry3::make(Vec3i(4, 4, 4), Vec3::Zero(), 0.1), 0);
   const GridDistanceField3 field = GridDistanceField3::from_occupancy(occ);

@@ -7,6 +7,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/io/datasets.h"
+#include "rhap/prediction/metrics.h"
 
 namespace rhap::prediction {
 namespace {
@@ -229,6 +230,44 @@ TEST(Windows, CompletenessRules) {
   EXPECT_EQ(extract_problems(gap, fill).size(), 6u);
 
   EXPECT_TRUE(extract_problems(Dataset{}, p).empty());
+}
+
+TEST(Windows, PerAgentCompletenessKeepsWindowsAndMarksContextPeople) {
+  ProtocolParams p = unit_params();
+  p.completeness = Completeness::kAgent;
+  Dataset d;
+  d.tracks.push_back(line_track(1, range_s(0, 9, 1), 1.0, 0.0));  // A: steps 0..9
+  d.tracks.push_back(line_track(2, range_s(4, 9, 1), 1.0, 5.0));  // B: steps 4..9
+  d.tracks.push_back(line_track(3, range_s(0, 3, 1), 1.0, 9.0));  // C: steps 0..3
+  ExtractionStats stats;
+  const std::vector<PredictionProblem> pr = extract_problems(d, p, &stats);
+  // Every window s = 0..5 has A complete; none is dropped.
+  ASSERT_EQ(pr.size(), 6u);
+  // s=0: A scored, C (ends at 3, obs 0..2) context with an empty future.
+  ASSERT_EQ(pr[0].scene.people.size(), 2u);
+  EXPECT_EQ(pr[0].futures_m[0].size(), 2u);
+  EXPECT_EQ(pr[0].scene.people[1].id, 3);
+  EXPECT_TRUE(pr[0].futures_m[1].empty());
+  // s=2: obs 2..4. B appeared at 4: context with one observed position; C gone by 4: left out.
+  ASSERT_EQ(pr[2].scene.people.size(), 2u);
+  EXPECT_EQ(pr[2].scene.people[1].id, 2);
+  EXPECT_EQ(pr[2].scene.people[1].positions_m, std::vector<Vec2>{Vec2(4, 5)});
+  EXPECT_TRUE(pr[2].futures_m[1].empty());
+  // s=4: A and B both scored.
+  EXPECT_EQ(pr[4].futures_m[1].size(), 2u);
+  EXPECT_GT(stats.context_partial_observation + stats.context_incomplete_future, 0);
+  EXPECT_EQ(stats.dropped_partial_observation, 0);
+  EXPECT_NE(p.describe().find("per-agent"), std::string::npos);
+}
+
+TEST(Windows, ScoringSkipsContextPeople) {
+  const Prediction predicted = {{Vec2(1, 0)}, {Vec2(50, 50)}};
+  const std::vector<std::vector<Vec2>> truth = {{Vec2(1, 1)}, {}};
+  const ProblemError e = problem_error(predicted, truth, 1);
+  ASSERT_EQ(e.people.size(), 1u);
+  EXPECT_EQ(e.index, std::vector<size_t>{0});
+  EXPECT_DOUBLE_EQ(e.mean.ade_m, 1.0);
+  EXPECT_THROW(problem_error(predicted, {{}, {}}, 1), Error);
 }
 
 TEST(Windows, SimulatedDatasetsWithAtlasDownsampling) {

@@ -57,11 +57,13 @@ double interpolate_grid(const grid::Grid<float, D>& values, const Vec<D>& c, Vec
 }
 
 template <int D>
-GridDistanceField<D>::GridDistanceField(grid::Grid<float, D> sdf_m) : sdf_m_(std::move(sdf_m)) {}
+GridDistanceField<D>::GridDistanceField(grid::Grid<float, D> sdf_m, Outside outside)
+    : sdf_m_(std::move(sdf_m)), outside_(outside) {}
 
 template <int D>
-GridDistanceField<D> GridDistanceField<D>::from_occupancy(const grid::OccupancyGrid<D>& occ) {
-  return GridDistanceField(signed_distance(occ));
+GridDistanceField<D> GridDistanceField<D>::from_occupancy(const grid::OccupancyGrid<D>& occ,
+                                                          Outside outside) {
+  return GridDistanceField(signed_distance(occ), outside);
 }
 
 template <int D>
@@ -92,16 +94,18 @@ double GridDistanceField<D>::distance(const Vec<D>& p_m, Vec<D>* J_d_p) const {
     return d;
   }
   if (!outside) return d;
-  // Extension beyond the box of voxel centres: fall off with the distance past the boundary.
+  // Extension beyond the box of voxel centres: fall off (kRepel) or grow (kFree) with the
+  // distance past the boundary.
   const Vec<D> q_m = g.origin_m + cc.cwiseProduct(g.voxel_size_m);
   const Vec<D> delta = p_m - q_m;
   const double beyond = delta.norm();
-  d -= beyond;
+  const double sign = outside_ == Outside::kFree ? 1.0 : -1.0;
+  d += sign * beyond;
   if (J_d_p) {
     for (int a = 0; a < D; ++a) {
       if (clamped[a]) (*J_d_p)[a] = 0.0;
     }
-    if (beyond > 0.0) *J_d_p -= delta / beyond;
+    if (beyond > 0.0) *J_d_p += sign * delta / beyond;
   }
   return d;
 }

@@ -162,6 +162,11 @@ double yaml_number(const YAML::Node& n, const std::string& key, const std::strin
 
 }  // namespace
 
+GrayImage read_gray_image(const std::string& path) {
+  return lower(fs::path(path).extension().string()) == ".pgm" ? read_pgm(path)
+                                                              : read_with_opencv(path);
+}
+
 GrayImage read_pgm(const std::string& path) {
   const std::string data = slurp(path, "PGM image");
   if (data.size() < 2 || data[0] != 'P' || (data[1] != '5' && data[1] != '2')) {
@@ -356,9 +361,7 @@ RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options) 
   if (!fs::exists(img_path, ec)) {
     throw Error(yaml_path + ": map image " + map.image_path + " (key 'image') not found");
   }
-  const GrayImage img = lower(img_path.extension().string()) == ".pgm"
-                            ? read_pgm(map.image_path)
-                            : read_with_opencv(map.image_path);
+  const GrayImage img = read_gray_image(map.image_path);
   if (map.mode == "raw" && img.maxval != 255) {
     throw Error(map.image_path + ": mode 'raw' needs an 8-bit image (maxval 255), this one has " +
                 "maxval " + std::to_string(img.maxval));

@@ -64,6 +64,10 @@ struct GrayImage {
 // above maxval, or a truncated pixel block (saying expected vs actual).
 GrayImage read_pgm(const std::string& path);
 
+// Reads a grey image: PGM by rhap (read_pgm), anything else through OpenCV (8- or 16-bit; colour
+// averaged over its channels, alpha ignored). Throws rhap::Error naming the file.
+GrayImage read_gray_image(const std::string& path);
+
 // Writes an 8-bit binary PGM (P5, maxval 255); samples above 255 are an error.
 void write_pgm(const std::string& path, const GrayImage& image);
 

@@ -28,7 +28,7 @@ void score(const Prediction& predicted, const PredictionProblem& pb, EvaluationC
   for (size_t i = 0; i < e.people.size(); ++i) {
     cell.agent_ade_m.add(e.people[i].ade_m);
     cell.agent_fde_m.add(e.people[i].fde_m);
-    TrackSums& t = cell.tracks[pb.scene.people[i].id];
+    TrackSums& t = cell.tracks[pb.scene.people[e.index[i]].id];
     ++t.count;
     t.ade_sum_m += e.people[i].ade_m;
     t.fde_sum_m += e.people[i].fde_m;
@@ -67,7 +67,15 @@ void score_problems(const std::vector<PredictionProblem>& problems, const Predic
                     MethodResult& result) {
   int longest = 0;
   for (size_t c : cells) longest = std::max(longest, result.cells[c].horizon_steps);
+  const int64_t total =
+      problems.size() > static_cast<size_t>(params.shard_index)
+          ? (static_cast<int64_t>(problems.size()) - params.shard_index - 1) / params.shard_count +
+                1
+          : 0;
+  int64_t done = 0;
   for (size_t i = params.shard_index; i < problems.size(); i += params.shard_count) {
+    if (params.progress && done > 0) params.progress(predictor.name(), done, total);
+    ++done;
     const PredictionProblem& pb = problems[i];
     if (params.predict_each_horizon) {
       for (size_t c : cells)
@@ -77,6 +85,7 @@ void score_problems(const std::vector<PredictionProblem>& problems, const Predic
       for (size_t c : cells) score(p, pb, result.cells[c]);
     }
   }
+  if (params.progress) params.progress(predictor.name(), done, total);
 }
 
 MethodResult empty_result(const Predictor& predictor, const std::vector<double>& horizons_s,
@@ -180,8 +189,9 @@ EvaluationTable evaluate(const Dataset& dataset, const ProtocolParams& protocol,
   EvaluationTable table;
   if (!params.windows_per_horizon) {
     const int longest = *std::max_element(steps.begin(), steps.end());
-    table = evaluate_problems(extract_problems(dataset, protocol, longest), protocol.step_s,
-                              predictors, params);
+    std::vector<PredictionProblem> problems = extract_problems(dataset, protocol, longest);
+    for (PredictionProblem& pb : problems) apply_context(pb.scene, params.context);
+    table = evaluate_problems(problems, protocol.step_s, predictors, params);
   } else {
     table.shard_index = params.shard_index;
     table.shard_count = params.shard_count;
@@ -189,7 +199,8 @@ EvaluationTable evaluate(const Dataset& dataset, const ProtocolParams& protocol,
       table.methods.push_back(empty_result(*p, params.horizons_s, steps));
     }
     for (size_t h = 0; h < steps.size(); ++h) {
-      const std::vector<PredictionProblem> problems = extract_problems(dataset, protocol, steps[h]);
+      std::vector<PredictionProblem> problems = extract_problems(dataset, protocol, steps[h]);
+      for (PredictionProblem& pb : problems) apply_context(pb.scene, params.context);
       for (size_t m = 0; m < predictors.size(); ++m) {
         score_problems(problems, *predictors[m], params, {h}, table.methods[m]);
       }

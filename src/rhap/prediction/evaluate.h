@@ -5,6 +5,7 @@
 // track ids of each track's mean, so long tracks do not dominate. All figures are kept as counts,
 // sums and sums of squares, so shards (`shard k of N` = problems k, k+N, …) merge exactly.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -28,6 +29,11 @@ struct EvaluationParams {
   bool predict_each_horizon = false;
   int shard_index = 0;  // evaluate problems shard_index, shard_index + shard_count, …
   int shard_count = 1;
+  // evaluate(): goals and maps given to every extracted problem (apply_context).
+  SceneContext context;
+  // Called after each scored problem with (problems done, problems in this shard) per method
+  // pass; may be empty.
+  std::function<void(const std::string& method, int64_t done, int64_t total)> progress;
 };
 
 struct TrackSums {

@@ -38,12 +38,15 @@ ProblemError problem_error(const Prediction& predicted, const std::vector<std::v
             std::to_string(truth.size()));
   ProblemError out;
   for (size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i].empty()) continue;
     out.people.push_back(displacement_error(predicted[i], truth[i], horizon_steps));
+    out.index.push_back(i);
     out.mean.ade_m += out.people.back().ade_m;
     out.mean.fde_m += out.people.back().fde_m;
   }
-  out.mean.ade_m /= static_cast<double>(truth.size());
-  out.mean.fde_m /= static_cast<double>(truth.size());
+  check(!out.people.empty(), "problem_error", "no person has ground truth to score");
+  out.mean.ade_m /= static_cast<double>(out.people.size());
+  out.mean.fde_m /= static_cast<double>(out.people.size());
   return out;
 }
 

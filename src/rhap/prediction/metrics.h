@@ -24,9 +24,11 @@ DisplacementError displacement_error(const std::vector<Vec2>& predicted,
 
 // One problem: per-person errors and their mean over people. Throws when the numbers of people
 // differ or there are none.
+// People whose ground truth is empty are context only: predicted, not scored.
 struct ProblemError {
-  DisplacementError mean;                 // over people
-  std::vector<DisplacementError> people;  // same order as the truth
+  DisplacementError mean;                 // over scored people
+  std::vector<DisplacementError> people;  // per scored person
+  std::vector<size_t> index;              // index into the truth of each entry of `people`
 };
 ProblemError problem_error(const Prediction& predicted, const std::vector<std::vector<Vec2>>& truth,
                            int horizon_steps);

@@ -122,6 +122,7 @@ std::string ProtocolParams::describe() const {
       break;
   }
   s << "/obs" << observation_steps << "/step" << step_s << "s/gap" << max_gap_s << "s";
+  if (completeness == Completeness::kAgent) s << "/per-agent";
   return s.str();
 }
 
@@ -266,40 +267,50 @@ std::vector<PredictionProblem> extract_problems(const Dataset& dataset,
     const int64_t fut_last = obs_last + future_steps;
     PredictionProblem problem;
     bool drop = false;
+    int scored = 0;
+    const bool per_agent = params.completeness == Completeness::kAgent;
     for (const GridTrack& g : grid) {
       // Number of observed steps of this track inside [s, obs_last].
       int64_t seen = 0;
       const GridSegment* covering = nullptr;
+      const GridSegment* present = nullptr;  // the segment holding obs_last, if any
       for (const GridSegment& seg : g.segments) {
         const int64_t lo = std::max(seg.first_step, s);
         const int64_t hi = std::min(seg.last_step(), obs_last);
         if (hi >= lo) {
           seen += hi - lo + 1;
           if (seg.first_step <= s && seg.last_step() >= obs_last) covering = &seg;
+          if (seg.first_step <= obs_last && seg.last_step() >= obs_last) present = &seg;
         }
       }
       if (seen == 0) continue;  // not in view (first appearing later is not evaluated)
-      if (covering == nullptr) {
-        ++stats.dropped_partial_observation;
+      const bool complete = covering != nullptr && covering->last_step() >= fut_last;
+      if (!complete && !per_agent) {
+        ++(covering == nullptr ? stats.dropped_partial_observation
+                               : stats.dropped_incomplete_future);
         drop = true;
         break;
       }
-      if (covering->last_step() < fut_last) {
-        ++stats.dropped_incomplete_future;
-        drop = true;
-        break;
-      }
+      if (!complete && present == nullptr) continue;  // per agent: gone before the present
+      const GridSegment* seg = complete ? covering : present;
       ObservedTrack observed;
       observed.id = g.id;
-      const auto at = [&](int64_t k) { return covering->positions_m[k - covering->first_step]; };
-      for (int64_t k = s; k <= obs_last; ++k) observed.positions_m.push_back(at(k));
+      const auto at = [&](int64_t k) { return seg->positions_m[k - seg->first_step]; };
+      for (int64_t k = std::max(s, seg->first_step); k <= obs_last; ++k)
+        observed.positions_m.push_back(at(k));
       std::vector<Vec2> future;
-      for (int64_t k = obs_last + 1; k <= fut_last; ++k) future.push_back(at(k));
+      if (complete) {
+        for (int64_t k = obs_last + 1; k <= fut_last; ++k) future.push_back(at(k));
+        ++scored;
+      } else {
+        ++(covering == nullptr ? stats.context_partial_observation
+                               : stats.context_incomplete_future);
+      }
       problem.scene.people.push_back(std::move(observed));
       problem.futures_m.push_back(std::move(future));
     }
     if (drop) continue;
-    if (static_cast<int>(problem.scene.people.size()) < params.min_people) {
+    if (scored < params.min_people) {
       ++stats.dropped_too_few_people;
       continue;
     }

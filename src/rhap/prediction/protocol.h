@@ -54,6 +54,17 @@ enum class Smoothing {
   kCausal,   // trailing moving average (past samples only), shorter windows at a segment start
 };
 
+// Which windows survive when someone in view is only partly observed or leaves early.
+enum class Completeness {
+  // ATLAS / the README: the whole window is dropped.
+  kWindow,
+  // Per agent: the window is kept; each person with a full observation and a full future is
+  // scored; a person present at the last observed step with a shorter observation or future is
+  // given to the predictor as context only (shorter history, empty ground truth); a person gone
+  // before it is left out. More problems on data cut into short tracklets; not ATLAS-comparable.
+  kAgent,
+};
+
 struct ProtocolParams {
   double step_s = 0.4;                             // protocol sample spacing (ATLAS: 2.5 Hz)
   Resampling resampling = Resampling::kAtlasBins;  // how raw samples reach the grid
@@ -67,6 +78,7 @@ struct ProtocolParams {
   std::vector<int> horizon_steps = {4, 8, 12, 20};  // evaluated horizons (1.6/3.2/4.8/8.0 s)
   int stride_steps = 1;                             // a window starts every stride_steps steps
   int min_people = 1;  // windows with fewer evaluated people are dropped
+  Completeness completeness = Completeness::kWindow;
 
   // The README's protocol with whole-track centred smoothing (comparable to published numbers).
   static ProtocolParams atlas() { return {}; }
@@ -110,7 +122,8 @@ std::vector<Vec2> smooth_causal(const std::vector<Vec2>& x, int points);
 // One evaluation problem: what the predictor sees, and the ground truth it is scored against.
 struct PredictionProblem {
   PredictionScene scene;  // people, dt_s = step, t_now_s = grid time of the last observed step
-  // futures_m[i][k]: person scene.people[i] at t_now + (k+1)·dt, k < future_steps.
+  // futures_m[i][k]: person scene.people[i] at t_now + (k+1)·dt, k < future_steps; empty for a
+  // context-only person (Completeness::kAgent), who is predicted but not scored.
   std::vector<std::vector<Vec2>> futures_m;
   int64_t first_step = 0;  // grid index of the first observed sample
 };
@@ -120,6 +133,8 @@ struct ExtractionStats {
   int64_t dropped_partial_observation = 0;  // someone seen but not for all observed steps
   int64_t dropped_incomplete_future = 0;    // an observed person lacks the full future
   int64_t dropped_too_few_people = 0;       // fewer than min_people complete people
+  int64_t context_partial_observation = 0;  // kAgent: people kept as context, partly observed
+  int64_t context_incomplete_future = 0;    // kAgent: people kept as context, future too short
 };
 
 // Every valid window of the dataset with ground truth for `future_steps` steps (in window order).

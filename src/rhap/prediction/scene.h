@@ -36,6 +36,24 @@ struct PredictionScene {
   std::vector<Vec2> robot_positions_m;
 };
 
+// What a whole recording shares (goals, maps): copied into every problem's scene by
+// apply_context, each part only when it is set here.
+struct SceneContext {
+  std::vector<Vec2> goals_m;
+  std::vector<double> goal_prior;
+  std::shared_ptr<const distance::DistanceField2> obstacles;
+  std::vector<PointObstacle> point_obstacles;
+};
+
+inline void apply_context(PredictionScene& scene, const SceneContext& context) {
+  if (!context.goals_m.empty()) {
+    scene.goals_m = context.goals_m;
+    scene.goal_prior = context.goal_prior;
+  }
+  if (context.obstacles) scene.obstacles = context.obstacles;
+  if (!context.point_obstacles.empty()) scene.point_obstacles = context.point_obstacles;
+}
+
 // Predicted positions per person (same order as scene.people): [person][k] at t_now + (k+1)·dt,
 // k = 0 … horizon_steps − 1.
 using Prediction = std::vector<std::vector<Vec2>>;

@@ -1,0 +1,338 @@
+// rhap predict eval --dataset PATH [--format atlas|eth|csv] [--goals FILE] [--map MAP.yaml |
+//                   --map MAP.png --homography H.txt] [--methods …] [--horizons …] [--json]
+//                   [--plot OUT.png] [--shard k/N] [--out TABLE.json]
+// rhap predict merge SHARD.json… [--json]
+// The ATLAS protocol over a dataset, every method scored on the same problems (evaluate.h).
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.h"
+#include "dataset_input.h"
+#include "plot.h"
+#include "rhap/core/error.h"
+#include "rhap/prediction/baselines.h"
+#include "rhap/prediction/evaluate.h"
+#include "rhap/prediction/gp_predictor.h"
+#include "rhap/prediction/social_force.h"
+
+namespace rhap::cli {
+namespace {
+
+using namespace rhap::prediction;
+
+// A predictor under the name the user asked for (the table's method column).
+class Named final : public Predictor {
+ public:
+  Named(std::string name, std::unique_ptr<Predictor> inner)
+      : name_(std::move(name)), inner_(std::move(inner)) {}
+  std::string name() const override { return name_; }
+  Prediction predict(const PredictionScene& scene, int horizon_steps) const override {
+    return inner_->predict(scene, horizon_steps);
+  }
+
+ private:
+  std::string name_;
+  std::unique_ptr<Predictor> inner_;
+};
+
+struct EvalOptions {
+  DatasetOptions data;
+  std::string methods = "cvm,lvm,sof,zan,kara,rhap,rhap-no-intent,rhap-no-robot";
+  std::string horizons = "1.6,3.2,4.8,8.0";
+  std::string protocol = "atlas";
+  std::string sf_params = "default";
+  std::string preset = "thor";
+  double qc = 0.0;
+  double min_goal_probability = -1.0, max_goal_bearing_deg = -1.0;
+  int velocity_steps = 0;
+  bool per_horizon = false;
+  std::string completeness = "window";
+  std::string shard = "0/1";
+  bool json = false;
+  std::string plot, out;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, sep)) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::vector<double> parse_numbers(const std::string& s, const std::string& what) {
+  std::vector<double> out;
+  for (const std::string& item : split(s, ',')) {
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    check(used == item.size() && std::isfinite(v), what, "'" + item + "' is not a number");
+    out.push_back(v);
+  }
+  check(!out.empty(), what, "needs at least one value");
+  return out;
+}
+
+GpPredictorParams gp_params(const EvalOptions& o) {
+  GpPredictorParams p;
+  if (o.preset == "thor") {
+    p = GpPredictorParams::paper_thor();
+  } else if (o.preset == "oxford-ihm") {
+    p = GpPredictorParams::paper_oxford_ihm();
+  } else {
+    throw Error("--preset: unknown '" + o.preset + "'; use thor (Qc 0.05) or oxford-ihm (Qc 0.2)");
+  }
+  if (o.qc > 0.0) p.qc = o.qc;
+  if (o.min_goal_probability >= 0.0) p.intention.min_probability = o.min_goal_probability;
+  if (o.max_goal_bearing_deg >= 0.0) p.max_goal_bearing_rad = o.max_goal_bearing_deg * M_PI / 180;
+  if (o.velocity_steps > 0) p.velocity_steps = o.velocity_steps;
+  return p;
+}
+
+std::unique_ptr<Predictor> make_method(const std::string& m, const EvalOptions& o) {
+  const std::string& sp = o.sf_params;
+  check(sp == "default" || sp == "thor1" || sp == "thor3", "--sf-params",
+        "'" + sp + "' is not one of default, thor1, thor3");
+  std::unique_ptr<Predictor> p;
+  if (m == "cvm") {
+    p = std::make_unique<CvmPredictor>(SingleSample::kStationary);
+  } else if (m == "lvm") {
+    p = std::make_unique<LvmPredictor>(SingleSample::kStationary);
+  } else if (m == "atlas-cvm") {
+    p = std::make_unique<AtlasCvmPredictor>(AtlasCvmParams{}, SingleSample::kStationary);
+  } else if (m == "sof") {
+    p = std::make_unique<SofPredictor>(sp == "default" ? SofParams::atlas_default()
+                                       : sp == "thor1" ? SofParams::thor_tuned()
+                                                       : SofParams::thor3_tuned());
+  } else if (m == "zan") {
+    p = std::make_unique<ZanPredictor>(sp == "default" ? ZanParams::atlas_default()
+                                       : sp == "thor1" ? ZanParams::thor_tuned()
+                                                       : ZanParams::thor3_tuned());
+  } else if (m == "kara") {
+    p = std::make_unique<KaraPredictor>(sp == "default" ? KaraParams::atlas_default()
+                                        : sp == "thor1" ? KaraParams::thor_tuned()
+                                                        : KaraParams::thor3_tuned());
+  } else if (m == "rhap" || m == "rhap-no-intent" || m == "rhap-no-robot") {
+    GpPredictorParams g = gp_params(o);
+    g.use_goals = m != "rhap-no-intent";
+    g.use_robot = m != "rhap-no-robot";
+    p = std::make_unique<GpPredictor>(g);
+  } else {
+    throw Error("--methods: unknown method '" + m +
+                "'; use cvm, lvm, atlas-cvm, sof, zan, kara, rhap, rhap-no-intent, rhap-no-robot");
+  }
+  return std::make_unique<Named>(m, std::move(p));
+}
+
+std::pair<int, int> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  check(slash != std::string::npos, "--shard", "'" + s + "' must be k/N, e.g. 0/4");
+  const std::vector<double> k = parse_numbers(s.substr(0, slash), "--shard");
+  const std::vector<double> n = parse_numbers(s.substr(slash + 1), "--shard");
+  check(k.size() == 1 && n.size() == 1 && k[0] == std::floor(k[0]) && n[0] == std::floor(n[0]) &&
+            n[0] >= 1 && k[0] >= 0 && k[0] < n[0],
+        "--shard", "'" + s + "' must be k/N with 0 <= k < N");
+  return {static_cast<int>(k[0]), static_cast<int>(n[0])};
+}
+
+nlohmann::json rows_json(const EvaluationTable& t) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const MethodResult& m : t.methods) {
+    for (const EvaluationCell& c : m.cells) {
+      rows.push_back({{"method", m.method},
+                      {"horizon_s", c.horizon_s},
+                      {"ade", c.ade_m.mean()},
+                      {"ade_std", c.ade_m.std()},
+                      {"fde", c.fde_m.mean()},
+                      {"fde_std", c.fde_m.std()},
+                      {"problems", c.problems()},
+                      {"agents", c.agent_ade_m.count},
+                      {"agent_ade", c.agent_ade_m.mean()},
+                      {"agent_fde", c.agent_fde_m.mean()},
+                      {"tracks", c.tracks.size()},
+                      {"track_ade", c.per_track_mean().ade_m},
+                      {"track_fde", c.per_track_mean().fde_m}});
+    }
+  }
+  return rows;
+}
+
+void plot_table(const std::string& path, const EvaluationTable& t) {
+  PlotPanel ade{"ADE on " + t.dataset, "horizon (s)", "ADE (m)", {}};
+  PlotPanel fde{"FDE on " + t.dataset, "horizon (s)", "FDE (m)", {}};
+  for (const MethodResult& m : t.methods) {
+    PlotSeries a{m.method, {}, {}}, f{m.method, {}, {}};
+    for (const EvaluationCell& c : m.cells) {
+      a.x.push_back(c.horizon_s);
+      a.y.push_back(c.ade_m.mean());
+      f.x.push_back(c.horizon_s);
+      f.y.push_back(c.fde_m.mean());
+    }
+    ade.series.push_back(a);
+    fde.series.push_back(f);
+  }
+  write_line_plot(path, {ade, fde});
+}
+
+void print_table(const EvaluationTable& t, bool json, const std::string& extra_key = {},
+                 const nlohmann::json& extra = {}) {
+  if (json) {
+    nlohmann::json j;
+    j["dataset"] = t.dataset;
+    j["protocol"] = t.protocol;
+    j["rows"] = rows_json(t);
+    if (!extra_key.empty()) j[extra_key] = extra;
+    j["table"] = t;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << format_table(t);
+  }
+}
+
+int run_eval(const EvalOptions& o) {
+  const DatasetInput in = load_dataset_input(o.data, true);
+  ProtocolParams protocol = o.protocol == "atlas"          ? ProtocolParams::atlas()
+                            : o.protocol == "atlas-causal" ? ProtocolParams::atlas_causal()
+                                                           : ProtocolParams{};
+  check(o.protocol == "atlas" || o.protocol == "atlas-causal", "--protocol",
+        "'" + o.protocol + "' is not atlas or atlas-causal");
+  protocol.step_s = o.data.step_s;
+  check(o.completeness == "window" || o.completeness == "agent", "--completeness",
+        "'" + o.completeness + "' is not window or agent");
+  protocol.completeness = o.completeness == "agent" ? Completeness::kAgent : Completeness::kWindow;
+  EvaluationParams params;
+  params.horizons_s = parse_numbers(o.horizons, "--horizons");
+  protocol.horizon_steps = horizon_steps(params.horizons_s, protocol.step_s);
+  params.windows_per_horizon = o.per_horizon;
+  std::tie(params.shard_index, params.shard_count) = parse_shard(o.shard);
+  params.context.goals_m = in.goals_m;
+  params.context.goal_prior = in.goal_prior;
+  if (in.map) params.context.obstacles = in.map->field;
+  params.context.point_obstacles = in.point_obstacles;
+
+  std::vector<std::unique_ptr<Predictor>> owned;
+  std::vector<const Predictor*> predictors;
+  for (const std::string& m : split(o.methods, ',')) {
+    owned.push_back(make_method(m, o));
+    predictors.push_back(owned.back().get());
+  }
+  check(!predictors.empty(), "--methods", "names no method");
+  using Clock = std::chrono::steady_clock;
+  auto last = Clock::now() - std::chrono::seconds(10);
+  params.progress = [&last](const std::string& method, int64_t done, int64_t total) {
+    const auto now = Clock::now();
+    if (done < total && now - last < std::chrono::milliseconds(500)) return;
+    last = now;
+    std::cerr << "\r  " << method << ": " << done << " / " << total << " problems" << std::flush;
+    if (done == total) std::cerr << "\n";
+  };
+  std::cerr << "rhap: " << in.dataset.name << ": " << in.dataset.tracks.size() << " tracks, "
+            << in.goals_m.size() << " goals" << (in.goals_discovered ? " (discovered)" : "")
+            << (in.map ? ", map " + in.map->source : std::string(", no map")) << "\n";
+  const EvaluationTable table = evaluate(in.dataset, protocol, predictors, params);
+  nlohmann::json goals = nlohmann::json::array();
+  for (size_t k = 0; k < in.goals_m.size(); ++k)
+    goals.push_back(
+        {{"x_m", in.goals_m[k].x()}, {"y_m", in.goals_m[k].y()}, {"prior", in.goal_prior[k]}});
+  print_table(table, o.json, "goals", goals);
+  if (!o.out.empty()) {
+    std::ofstream f(o.out);
+    check(f.good(), o.out, "cannot open for writing");
+    f << nlohmann::json(table).dump(1) << "\n";
+    check(f.good(), o.out, "write failed");
+  }
+  if (!o.plot.empty()) plot_table(o.plot, table);
+  return 0;
+}
+
+int run_merge(const std::vector<std::string>& files, bool json, const std::string& plot) {
+  std::vector<EvaluationTable> shards;
+  for (const std::string& path : files) {
+    std::ifstream f(path);
+    check(f.good(), path, "cannot open");
+    nlohmann::json j;
+    try {
+      f >> j;
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(path + ": not JSON: " + e.what());
+    }
+    // Accept both `--out` files and `--json` output (the table under "table").
+    const nlohmann::json& t = j.contains("table") ? j.at("table") : j;
+    try {
+      shards.push_back(t.get<EvaluationTable>());
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
+  }
+  const EvaluationTable merged = merge_shards(shards);
+  print_table(merged, json);
+  if (!plot.empty()) plot_table(plot, merged);
+  return 0;
+}
+
+}  // namespace
+
+Command add_predict(CLI::App& root) {
+  CLI::App* app = root.add_subcommand("predict", "Evaluate trajectory predictors on a dataset");
+  app->require_subcommand(1);
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* eval = app->add_subcommand("eval", "ADE/FDE of methods under the ATLAS protocol");
+  o->data.add_to(eval, true);
+  eval->add_option("--methods", o->methods,
+                   "comma list of cvm, lvm, atlas-cvm, sof, zan, kara, rhap, rhap-no-intent, "
+                   "rhap-no-robot")
+      ->default_val(o->methods);
+  eval->add_option("--horizons", o->horizons, "prediction horizons in s")->default_val(o->horizons);
+  eval->add_option("--protocol", o->protocol, "atlas (centred smoothing) or atlas-causal")
+      ->default_val("atlas");
+  eval->add_option("--step", o->data.step_s, "protocol step in s")->default_val(0.4);
+  eval->add_option("--per-horizon", o->per_horizon,
+                   "extract windows per horizon (ATLAS runs one experiment per horizon)");
+  eval->add_option("--completeness", o->completeness,
+                   "window: drop a window when anyone in view is incomplete (ATLAS); agent: score "
+                   "each complete person, others are context")
+      ->default_val("window");
+  eval->add_option("--sf-params", o->sf_params, "social-force parameters: default, thor1, thor3")
+      ->default_val("default");
+  eval->add_option("--preset", o->preset, "rhap parameters: thor (Qc 0.05) or oxford-ihm (Qc 0.2)")
+      ->default_val("thor");
+  eval->add_option("--qc", o->qc, "override the rhap GP prior's Qc");
+  eval->add_option("--min-goal-probability", o->min_goal_probability,
+                   "rhap: drop the goal factor below this MAP probability");
+  eval->add_option("--max-goal-bearing", o->max_goal_bearing_deg,
+                   "rhap: drop the goal factor when the MAP goal is more than this many degrees "
+                   "off the heading");
+  eval->add_option("--velocity-steps", o->velocity_steps,
+                   "rhap: start velocity = mean over the last this many steps");
+  eval->add_option("--shard", o->shard, "evaluate problems k, k+N, … (k/N)")->default_val("0/1");
+  eval->add_option("--out", o->out, "also write the mergeable table JSON here");
+  eval->add_option("--plot", o->plot, "draw ADE and FDE against the horizon to this PNG");
+  eval->add_flag("--json", o->json, "print JSON (rows: method, horizon_s, ade, fde, …)");
+
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto merge_json = std::make_shared<bool>(false);
+  auto merge_plot = std::make_shared<std::string>();
+  CLI::App* merge = app->add_subcommand("merge", "Combine `predict eval --shard` outputs");
+  merge->add_option("files", *files, "shard tables (--out or --json output)")->required();
+  merge->add_flag("--json", *merge_json, "print JSON");
+  merge->add_option("--plot", *merge_plot, "draw ADE and FDE against the horizon to this PNG");
+  return {app, [=] {
+            if (eval->parsed()) return run_eval(*o);
+            return run_merge(*files, *merge_json, *merge_plot);
+          }};
+}
+
+}  // namespace rhap::cli

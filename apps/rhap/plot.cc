@@ -1,0 +1,119 @@
+#include "plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "rhap/io/heatmap.h"
+
+namespace rhap::cli {
+namespace {
+
+const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                               {34, 189, 188},  {207, 190, 23}};
+
+std::string tick_label(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+// A "nice" tick step for a range (1, 2 or 5 × 10^k) giving about `n` ticks.
+double nice_step(double range, int n) {
+  const double raw = range / n;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+}
+
+void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p) {
+  const int left = 70, right = 15, top = 35, bottom = 50;
+  const cv::Rect box(area.x + left, area.y + top, area.width - left - right,
+                     area.height - top - bottom);
+  double x0 = INFINITY, x1 = -INFINITY, y0 = 0.0, y1 = -INFINITY;
+  for (const auto& s : p.series) {
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]);
+      y1 = std::max(y1, s.y[i]);
+    }
+  }
+  if (!std::isfinite(x0)) x0 = 0, x1 = 1, y1 = 1;
+  if (x1 <= x0) x1 = x0 + 1;
+  if (y1 <= y0) y1 = y0 + 1;
+  x0 = std::min(x0, 0.0);
+  y1 *= 1.08;
+  const auto px = [&](double x, double y) {
+    return cv::Point(box.x + static_cast<int>((x - x0) / (x1 - x0) * box.width),
+                     box.y + box.height - static_cast<int>((y - y0) / (y1 - y0) * box.height));
+  };
+  const cv::Scalar ink(40, 40, 40), grid(225, 225, 225);
+  const double xs = nice_step(x1 - x0, 6), ys = nice_step(y1 - y0, 6);
+  for (double t = std::ceil(x0 / xs) * xs; t <= x1 + 1e-9; t += xs) {
+    cv::line(img, px(t, y0), px(t, y1), grid, 1);
+    const cv::Point q = px(t, y0);
+    cv::putText(img, tick_label(t), q + cv::Point(-10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4, ink, 1,
+                cv::LINE_AA);
+  }
+  for (double t = std::ceil(y0 / ys) * ys; t <= y1 + 1e-9; t += ys) {
+    cv::line(img, px(x0, t), px(x1, t), grid, 1);
+    cv::putText(img, tick_label(t), px(x0, t) + cv::Point(-45, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                ink, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, box, ink, 1);
+  cv::putText(img, p.title, cv::Point(box.x, area.y + 22), cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1,
+              cv::LINE_AA);
+  cv::putText(img, p.x_label, cv::Point(box.x + box.width / 2 - 40, box.y + box.height + 40),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, ink, 1, cv::LINE_AA);
+  cv::putText(img, p.y_label, cv::Point(area.x + 5, box.y - 8), cv::FONT_HERSHEY_SIMPLEX, 0.45, ink,
+              1, cv::LINE_AA);
+  for (size_t k = 0; k < p.series.size(); ++k) {
+    const auto& s = p.series[k];
+    const cv::Scalar c = kColours[k % std::size(kColours)];
+    bool have = false;
+    cv::Point prev;
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        have = false;
+        continue;
+      }
+      const cv::Point q = px(s.x[i], s.y[i]);
+      if (have) cv::line(img, prev, q, c, 2, cv::LINE_AA);
+      cv::circle(img, q, 3, c, -1, cv::LINE_AA);
+      prev = q;
+      have = true;
+    }
+  }
+}
+
+}  // namespace
+
+void write_line_plot(const std::string& path, const std::vector<PlotPanel>& panels) {
+  const int w = 460, h = 360, legend = 24;
+  size_t names = 0;
+  for (const auto& p : panels) names = std::max(names, p.series.size());
+  const int legend_rows = static_cast<int>((names + 3) / 4);
+  cv::Mat img(h + legend * legend_rows + 10,
+              w * static_cast<int>(std::max<size_t>(1, panels.size())), CV_8UC3,
+              cv::Scalar(255, 255, 255));
+  for (size_t i = 0; i < panels.size(); ++i)
+    draw_panel(img, cv::Rect(static_cast<int>(i) * w, 0, w, h), panels[i]);
+  if (!panels.empty()) {
+    const auto& series = panels.front().series;
+    for (size_t k = 0; k < series.size(); ++k) {
+      const int col = static_cast<int>(k % 4), row = static_cast<int>(k / 4);
+      const cv::Point at(70 + col * (img.cols - 80) / 4, h + 10 + row * legend);
+      const cv::Scalar c = kColours[k % std::size(kColours)];
+      cv::line(img, at, at + cv::Point(22, 0), c, 2, cv::LINE_AA);
+      cv::putText(img, series[k].name, at + cv::Point(28, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+    }
+  }
+  io::write_png(path, img);
+}
+
+}  // namespace rhap::cli
