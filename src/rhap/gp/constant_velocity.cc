@@ -28,9 +28,12 @@ MatX kron(const Eigen::Matrix2d& A, const MatX& B) {
   return K;
 }
 
+// The checks below run on the solver's hot path: messages are only built on failure.
 void check_positive_time(double t_s, const char* where, const char* name) {
-  check(std::isfinite(t_s) && t_s > 0.0, where,
-        std::string(name) + " = " + std::to_string(t_s) + " s; must be finite and > 0");
+  if (!(std::isfinite(t_s) && t_s > 0.0)) {
+    throw Error(std::string(where) + ": " + name + " = " + std::to_string(t_s) +
+                " s; must be finite and > 0");
+  }
 }
 
 // Checks (τ, Δt) for interpolation and returns the 2×2 coefficient matrices of Λ and Ψ: the cubic
@@ -39,9 +42,10 @@ void check_positive_time(double t_s, const char* where, const char* name) {
 void interpolation_coeffs(double tau_s, double dt_s, const char* where, Eigen::Matrix2d* L,
                           Eigen::Matrix2d* P) {
   check_positive_time(dt_s, where, "dt_s");
-  check(std::isfinite(tau_s) && tau_s >= 0.0 && tau_s <= dt_s, where,
-        "tau_s = " + std::to_string(tau_s) +
-            " s; must be finite and in [0, dt_s = " + std::to_string(dt_s) + "]");
+  if (!(std::isfinite(tau_s) && tau_s >= 0.0 && tau_s <= dt_s)) {
+    throw Error(std::string(where) + ": tau_s = " + std::to_string(tau_s) +
+                " s; must be finite and in [0, dt_s = " + std::to_string(dt_s) + "]");
+  }
   const double s = tau_s / dt_s, s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
   const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
@@ -57,12 +61,16 @@ MatX qc_inverse(const MatX& Qc) {
 }
 
 void check_state_pair(const VecX& x_i, const VecX& x_ip1, const char* where) {
-  check(x_i.size() >= 2 && x_i.size() % 2 == 0, where,
-        "x_i has size " + std::to_string(x_i.size()) + "; must be 2·dof with dof >= 1");
-  check(x_ip1.size() == x_i.size(), where,
-        "x_ip1 has size " + std::to_string(x_ip1.size()) + "; must equal the size of x_i (" +
-            std::to_string(x_i.size()) + ")");
-  check(x_i.allFinite() && x_ip1.allFinite(), where, "states must be finite");
+  const std::string w = where;
+  if (!(x_i.size() >= 2 && x_i.size() % 2 == 0)) {
+    throw Error(w + ": x_i has size " + std::to_string(x_i.size()) +
+                "; must be 2·dof with dof >= 1");
+  }
+  if (x_ip1.size() != x_i.size()) {
+    throw Error(w + ": x_ip1 has size " + std::to_string(x_ip1.size()) +
+                "; must equal the size of x_i (" + std::to_string(x_i.size()) + ")");
+  }
+  if (!(x_i.allFinite() && x_ip1.allFinite())) throw Error(w + ": states must be finite");
 }
 
 }  // namespace
@@ -80,8 +88,8 @@ void check_qc(const MatX& Qc, const char* where) {
 }
 
 MatX phi(double tau_s, int dof) {
-  check(std::isfinite(tau_s), "gp::phi", "tau_s must be finite");
-  check(dof >= 1, "gp::phi", "dof = " + std::to_string(dof) + "; must be >= 1");
+  if (!std::isfinite(tau_s)) throw Error("gp::phi: tau_s must be finite");
+  if (dof < 1) throw Error("gp::phi: dof = " + std::to_string(dof) + "; must be >= 1");
   MatX P = MatX::Identity(2 * dof, 2 * dof);
   P.topRightCorner(dof, dof).diagonal().setConstant(tau_s);
   return P;
@@ -158,9 +166,10 @@ VecX linear_prior_error(const VecX& x_i, const VecX& x_ip1, double dt_s, MatX* J
 VecX linear_interpolate(const VecX& x_i, const VecX& x_ip1, const GpInterpolator& interp,
                         MatX* J_xtau_xi, MatX* J_xtau_xip1) {
   check_state_pair(x_i, x_ip1, "gp::linear_interpolate");
-  check(x_i.size() == 2 * interp.dof(), "gp::linear_interpolate",
-        "states have size " + std::to_string(x_i.size()) +
-            "; the interpolator expects 2·dof = " + std::to_string(2 * interp.dof()));
+  if (x_i.size() != 2 * interp.dof()) {
+    throw Error("gp::linear_interpolate: states have size " + std::to_string(x_i.size()) +
+                "; the interpolator expects 2·dof = " + std::to_string(2 * interp.dof()));
+  }
   const int d = interp.dof();
   const Eigen::Matrix2d& L = interp.lambda_coeff();
   const Eigen::Matrix2d& P = interp.psi_coeff();

@@ -9,17 +9,27 @@
 namespace rhap::gp {
 namespace {
 
+// These checks run on the solver's hot path: messages are only built on failure.
 void check_config(const VecX& x, int d, const char* where, const char* name) {
-  check(x.size() == d, where,
-        std::string(name) + " has size " + std::to_string(x.size()) + "; must be " +
-            std::to_string(d) + " (= [x, y, θ, joints…] / [v_x, v_y, ω, rates…], size >= 3)");
-  check(x.allFinite(), where, std::string(name) + " must be finite");
+  if (x.size() != d) {
+    throw Error(std::string(where) + ": " + name + " has size " + std::to_string(x.size()) +
+                "; must be " + std::to_string(d) +
+                " (= [x, y, θ, joints…] / [v_x, v_y, ω, rates…], size >= 3)");
+  }
+  if (!x.allFinite()) throw Error(std::string(where) + ": " + name + " must be finite");
+}
+
+void check_min_size(int d, const char* where, const char* name) {
+  if (d < 3) {
+    throw Error(std::string(where) + ": " + name + " has size " + std::to_string(d) +
+                "; must be >= 3 ([x, y, θ, joints…])");
+  }
 }
 
 int check_four(const VecX& q_i, const VecX& v_i, const VecX& q_ip1, const VecX& v_ip1,
                const char* where) {
   const int d = static_cast<int>(q_i.size());
-  check(d >= 3, where, "q_i has size " + std::to_string(d) + "; must be >= 3 ([x, y, θ, joints…])");
+  check_min_size(d, where, "q_i");
   check_config(q_i, d, where, "q_i");
   check_config(v_i, d, where, "v_i");
   check_config(q_ip1, d, where, "q_ip1");
@@ -73,7 +83,7 @@ VecX compose_exp(const VecX& q, const VecX& xi, MatX* J_out_q, MatX* J_out_xi) {
 VecX lie_log_between(const VecX& q_i, const VecX& q_ip1, MatX* J_r_qi, MatX* J_r_qip1) {
   const char* where = "gp::lie_log_between";
   const int d = static_cast<int>(q_i.size());
-  check(d >= 3, where, "q_i has size " + std::to_string(d) + "; must be >= 3");
+  check_min_size(d, where, "q_i");
   check_config(q_i, d, where, "q_i");
   check_config(q_ip1, d, where, "q_ip1");
   return log_between(q_i, q_ip1, J_r_qi, J_r_qip1);
@@ -82,7 +92,7 @@ VecX lie_log_between(const VecX& q_i, const VecX& q_ip1, MatX* J_r_qi, MatX* J_r
 VecX lie_compose_exp(const VecX& q, const VecX& xi, MatX* J_out_q, MatX* J_out_xi) {
   const char* where = "gp::lie_compose_exp";
   const int d = static_cast<int>(q.size());
-  check(d >= 3, where, "q has size " + std::to_string(d) + "; must be >= 3");
+  check_min_size(d, where, "q");
   check_config(q, d, where, "q");
   check_config(xi, d, where, "xi");
   return compose_exp(q, xi, J_out_q, J_out_xi);
@@ -92,8 +102,10 @@ VecX lie_prior_error(const VecX& q_i, const VecX& v_i, const VecX& q_ip1, const 
                      double dt_s, MatX* J_e_qi, MatX* J_e_vi, MatX* J_e_qip1, MatX* J_e_vip1) {
   const char* where = "gp::lie_prior_error";
   const int d = check_four(q_i, v_i, q_ip1, v_ip1, where);
-  check(std::isfinite(dt_s) && dt_s > 0.0, where,
-        "dt_s = " + std::to_string(dt_s) + " s; must be finite and > 0");
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
+    throw Error(std::string(where) + ": dt_s = " + std::to_string(dt_s) +
+                " s; must be finite and > 0");
+  }
   MatX J_r_qi, J_r_qip1;
   const VecX r =
       log_between(q_i, q_ip1, J_e_qi ? &J_r_qi : nullptr, J_e_qip1 ? &J_r_qip1 : nullptr);
@@ -126,9 +138,10 @@ void lie_interpolate(const VecX& q_i, const VecX& v_i, const VecX& q_ip1, const 
                      MatX* J_vtau_vi, MatX* J_vtau_qip1, MatX* J_vtau_vip1) {
   const char* where = "gp::lie_interpolate";
   const int d = check_four(q_i, v_i, q_ip1, v_ip1, where);
-  check(interp.dof() == d, where,
-        "the interpolator has dof " + std::to_string(interp.dof()) + "; the states have " +
-            std::to_string(d));
+  if (interp.dof() != d) {
+    throw Error(std::string(where) + ": the interpolator has dof " + std::to_string(interp.dof()) +
+                "; the states have " + std::to_string(d));
+  }
   // Λ = L ⊗ I, Ψ = P ⊗ I: ξ = L₀₁·v_i + P₀₀·r + P₀₁·v_{i+1}, v(τ) = L₁₁·v_i + P₁₀·r + P₁₁·v_{i+1}.
   const Eigen::Matrix2d& L = interp.lambda_coeff();
   const Eigen::Matrix2d& P = interp.psi_coeff();

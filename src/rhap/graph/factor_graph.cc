@@ -158,6 +158,43 @@ void FactorGraph::validate(const Values& values) const {
 }
 
 int FactorGraph::linearize(const Values& values, NormalEquations* ne) const {
+  for (int i = 0; i < size(); ++i) {
+    const Factor& f = *factors_[i];
+    ne->x_.clear();
+    for (int k : f.keys()) ne->x_.push_back(&values.at(k));
+    f.evaluate(ne->x_, &ne->e_[i], &ne->J_[i]);
+  }
+  return linearize_stored(values, ne);
+}
+
+double FactorGraph::evaluate_trial(const Values& values, NormalEquations* ne,
+                                   int* bad_factor) const {
+  assert(ne->trial_e_.size() == factors_.size() && "NormalEquations::setup() first");
+  *bad_factor = -1;
+  double c = 0.0;
+  for (int i = 0; i < size(); ++i) {
+    const Factor& f = *factors_[i];
+    ne->x_.clear();
+    for (int k : f.keys()) ne->x_.push_back(&values.at(k));
+    VecX& e = ne->trial_e_[i];
+    f.evaluate(ne->x_, &e, &ne->trial_J_[i]);
+    if (e.size() != f.dim()) check_sizes(*this, i, values, e, nullptr);
+    const double ci = 0.5 * e.squaredNorm();
+    if (!std::isfinite(ci)) {
+      *bad_factor = i;
+      return std::numeric_limits<double>::infinity();
+    }
+    c += ci;
+  }
+  return c;
+}
+
+void FactorGraph::accept_trial(NormalEquations* ne) const {
+  ne->e_.swap(ne->trial_e_);
+  ne->J_.swap(ne->trial_J_);
+}
+
+int FactorGraph::linearize_stored(const Values& values, NormalEquations* ne) const {
   for (MatX& B : ne->blocks_) B.setZero();
   ne->g_.setZero();
   ne->cost_ = 0.0;
@@ -165,11 +202,8 @@ int FactorGraph::linearize(const Values& values, NormalEquations* ne) const {
     const Factor& f = *factors_[i];
     const std::vector<int>& keys = f.keys();
     const int m = static_cast<int>(keys.size());
-    ne->x_.clear();
-    for (int k : keys) ne->x_.push_back(&values.at(k));
     VecX& e = ne->e_[i];
     std::vector<MatX>& J = ne->J_[i];
-    f.evaluate(ne->x_, &e, &J);
     check_sizes(*this, i, values, e, &J);
     if (!all_finite(e, J)) return i;
     ne->cost_ += 0.5 * e.squaredNorm();
@@ -268,6 +302,8 @@ void NormalEquations::setup(const FactorGraph& graph, const Values& values) {
   factor_slots_.resize(graph.size());
   e_.resize(graph.size());
   J_.resize(graph.size());
+  trial_e_.resize(graph.size());
+  trial_J_.resize(graph.size());
   for (int i = 0; i < graph.size(); ++i) {
     const std::vector<int>& keys = graph.factor(i).keys();
     const int m = static_cast<int>(keys.size());
@@ -282,6 +318,7 @@ void NormalEquations::setup(const FactorGraph& graph, const Values& values) {
       }
     }
     J_[i].resize(m);
+    trial_J_[i].resize(m);
   }
 }
 

@@ -45,6 +45,17 @@ class FactorGraph {
   // a residual or Jacobian of the wrong size.
   int linearize(const Values& values, NormalEquations* ne) const;
 
+  // Evaluate once, assemble later (what the LM loop does): evaluate_trial() evaluates every
+  // factor with its Jacobians at `values` into ne's trial buffers and returns ½ Σ ‖e_f‖²
+  // (+inf, with *bad_factor set, when a residual is not finite, like cost()). accept_trial()
+  // makes those buffers current, and linearize_stored() fills H, g and cost from the current
+  // buffers exactly as linearize() would at those values, without re-evaluating any factor.
+  // linearize_stored() returns −1 or the index of the first factor whose residual or Jacobian
+  // is not finite; it needs a preceding linearize() or accept_trial().
+  double evaluate_trial(const Values& values, NormalEquations* ne, int* bad_factor) const;
+  void accept_trial(NormalEquations* ne) const;
+  int linearize_stored(const Values& values, NormalEquations* ne) const;
+
   // "factor #i 'name' (keys a, b)": how messages refer to factor i.
   std::string describe(int i) const;
 
@@ -107,6 +118,8 @@ class NormalEquations {
   std::vector<std::vector<int>> factor_slots_;
   std::vector<VecX> e_;
   std::vector<std::vector<MatX>> J_;
+  std::vector<VecX> trial_e_;  // evaluate_trial() output (swapped in on accept)
+  std::vector<std::vector<MatX>> trial_J_;
   std::vector<const VecX*> x_;
   std::vector<std::vector<int>> nz_cols_;  // non-zero columns of each Jacobian (scratch)
   std::vector<int> rows_;                  // contributing rows of the current factor (scratch)

@@ -62,9 +62,12 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
   res.linear_solver = ws.linear.method();
   ws.trial = *values;
 
+  // Every evaluation also computes the Jacobians (evaluate_trial): the values of an accepted
+  // step are the next linearisation point, so its factors are never evaluated twice.
   Stopwatch sw;
   int bad = -1;
-  double cost = graph.cost(*values, &ws.ne, &bad);
+  double cost = graph.evaluate_trial(*values, &ws.ne, &bad);
+  graph.accept_trial(&ws.ne);
   res.timings.linearize_ms += sw.elapsed_ms();
   res.initial_cost = res.final_cost = cost;
   if (bad >= 0) {
@@ -80,7 +83,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
   for (int it = 1; it <= c.max_iterations; ++it) {
     res.iterations = it;
     sw.restart();
-    bad = graph.linearize(*values, &ws.ne);
+    bad = graph.linearize_stored(*values, &ws.ne);
     res.timings.linearize_ms += sw.elapsed_ms();
     if (bad >= 0) {
       return finish(SolveStatus::kNumericalFailure,
@@ -106,7 +109,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
         for (int k = 0; k < values->size(); ++k) {
           ws.trial.at(k) = values->at(k) + ws.delta.segment(ws.ne.var_offset(k), ws.ne.var_dim(k));
         }
-        const double new_cost = graph.cost(ws.trial, &ws.ne, &bad);
+        const double new_cost = graph.evaluate_trial(ws.trial, &ws.ne, &bad);
         res.timings.linearize_ms += sw.elapsed_ms();
         if (bad >= 0) {
           return finish(SolveStatus::kNumericalFailure,
@@ -118,6 +121,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
           const double decrease = cost - new_cost;
           const double relative = decrease / cost;
           std::swap(*values, ws.trial);
+          graph.accept_trial(&ws.ne);
           cost = res.final_cost = new_cost;
           if (!c.gauss_newton) lambda = std::max(lambda / c.lambda_factor, c.lambda_min);
           if (relative < c.relative_error_tol) {

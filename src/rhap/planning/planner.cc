@@ -187,16 +187,17 @@ TrajectoryCheck Planner<D>::check_trajectory(const Trajectory& t, int per_interv
     }
     ++c.checked_states;
   };
+  // Every interval has the same Δt, so the interpolators (Λ(τ), Ψ(τ)) are built once.
+  std::vector<gp::GpInterpolator> interp;
+  for (int j = 1; j < per_interval && t.size() > 1; ++j) {
+    interp.emplace_back(t.dt_s * j / per_interval, t.dt_s, t.Qc);
+  }
   for (int k = 0; k + 1 < t.size(); ++k) {
-    for (int j = 0; j < per_interval; ++j) {
-      const double tau = t.dt_s * j / per_interval;
-      if (j == 0) {
-        visit(t.time(k), t.q(k), t.v(k));
-        continue;
-      }
-      const gp::GpInterpolator ip(tau, t.dt_s, t.Qc);
+    visit(t.time(k), t.q(k), t.v(k));
+    for (int j = 1; j < per_interval; ++j) {
+      const gp::GpInterpolator& ip = interp[j - 1];
       interpolate_state(t.base, t.states[k], t.states[k + 1], ip, &q, &v);
-      visit(t.time(k) + tau, q, v);
+      visit(t.time(k) + ip.tau_s(), q, v);
     }
   }
   visit(t.time(t.size() - 1), t.q(t.size() - 1), t.v(t.size() - 1));
