@@ -54,27 +54,8 @@ void check_sizes(const FactorGraph& graph, int i, const Values& values, const Ve
   }
 }
 
-// Indices of the columns of J that are not identically zero (obstacle factors do not depend on
-// velocities, hinge rows vanish away from obstacles, ...): the products below skip the rest.
-void nonzero_columns(const MatX& J, std::vector<int>* cols) {
-  cols->clear();
-  for (int c = 0; c < J.cols(); ++c) {
-    if (J.col(c).squaredNorm() != 0.0) cols->push_back(c);
-  }
-}
-
-// H_ab += J_aᵀ J_b as dot products of non-zero columns (contiguous, no temporaries or GEMM
-// set-up, which dominate at these sizes); only the lower triangle when a is b (a diagonal block).
-void add_jtj(const MatX& Ja, const std::vector<int>& ca, const MatX& Jb, const std::vector<int>& cb,
-             bool diagonal, MatX* H) {
-  for (int c : cb) {
-    const auto jc = Jb.col(c);
-    for (int r : ca) {
-      if (diagonal && r < c) continue;
-      (*H)(r, c) += Ja.col(r).dot(jc);
-    }
-  }
-}
+// Factors with at most this many keys assemble without heap scratch.
+constexpr int kMaxFastKeys = 4;
 
 // True when e and every J are finite: a NaN or inf anywhere makes the sum of squares non-finite
 // (so does an entry beyond ~1e154, which is as unusable). Vectorised, unlike allFinite().
@@ -207,41 +188,60 @@ int FactorGraph::linearize_stored(const Values& values, NormalEquations* ne) con
     check_sizes(*this, i, values, e, &J);
     if (!all_finite(e, J)) return i;
     ne->cost_ += 0.5 * e.squaredNorm();
-    // Rows that contribute: a row with zero residual and zero Jacobian adds nothing to H or g,
-    // and hinge factors (obstacles, limits) are inactive on most rows, so those are dropped first.
-    std::vector<int>& rows = ne->rows_;
-    rows.clear();
-    for (int r = 0; r < e.size(); ++r) {
-      bool nz = e[r] != 0.0;
-      for (int a = 0; a < m && !nz; ++a) nz = J[a].row(r).squaredNorm() != 0.0;
-      if (nz) rows.push_back(r);
-    }
-    if (rows.empty()) continue;
-    const std::vector<MatX>* Jr = &J;
-    const VecX* er = &e;
-    if (rows.size() < static_cast<size_t>(e.size())) {
-      const int nr = static_cast<int>(rows.size());
-      if (ne->Jc_.size() < static_cast<size_t>(m)) ne->Jc_.resize(m);
-      for (int a = 0; a < m; ++a) {
-        ne->Jc_[a].resize(nr, J[a].cols());
-        for (int r = 0; r < nr; ++r) ne->Jc_[a].row(r) = J[a].row(rows[r]);
-      }
-      ne->ec_.resize(nr);
-      for (int r = 0; r < nr; ++r) ne->ec_[r] = e[rows[r]];
-      Jr = &ne->Jc_;
-      er = &ne->ec_;
-    }
+    // Row by row, over the non-zero entries of the row only: H += j_rᵀj_r, g += j_rᵀe_r. GP-prior
+    // rows hold a few non-zeros of their 4·dof columns, obstacle rows only q columns, and hinge
+    // rows (obstacles, limits) are all zero when inactive, so this is far cheaper than dense
+    // JᵀJ. Entries are visited in ascending key order, so each pair lands in the lower triangle.
+    int order[kMaxFastKeys];
+    double* block[kMaxFastKeys * kMaxFastKeys];
+    int ld[kMaxFastKeys * kMaxFastKeys];
     const std::vector<int>& slots = ne->factor_slots_[i];
-    if (ne->nz_cols_.size() < static_cast<size_t>(m)) ne->nz_cols_.resize(m);
-    for (int a = 0; a < m; ++a) nonzero_columns((*Jr)[a], &ne->nz_cols_[a]);
+    std::vector<int> order_big;
+    std::vector<double*> block_big;
+    std::vector<int> ld_big;
+    int* ord = order;
+    double** blk = block;
+    int* lds = ld;
+    if (m > kMaxFastKeys) {
+      order_big.resize(m);
+      block_big.resize(static_cast<size_t>(m) * m);
+      ld_big.resize(static_cast<size_t>(m) * m);
+      ord = order_big.data();
+      blk = block_big.data();
+      lds = ld_big.data();
+    }
+    for (int a = 0; a < m; ++a) ord[a] = a;
+    std::sort(ord, ord + m, [&](int x, int y) { return keys[x] < keys[y]; });
     for (int a = 0; a < m; ++a) {
-      const int ka = keys[a];
-      double* g = ne->g_.data() + ne->var_offsets_[ka];
-      for (int c : ne->nz_cols_[a]) g[c] += (*Jr)[a].col(c).dot(*er);
       for (int b = 0; b < m; ++b) {
-        const int s = slots[a * m + b];
-        if (s >= 0) {
-          add_jtj((*Jr)[a], ne->nz_cols_[a], (*Jr)[b], ne->nz_cols_[b], a == b, &ne->blocks_[s]);
+        const int sl = slots[a * m + b];
+        blk[a * m + b] = sl >= 0 ? ne->blocks_[sl].data() : nullptr;
+        lds[a * m + b] = sl >= 0 ? static_cast<int>(ne->blocks_[sl].rows()) : 0;
+      }
+    }
+    std::vector<NormalEquations::RowEntry>& nz = ne->row_nz_;
+    for (int r = 0; r < e.size(); ++r) {
+      nz.clear();
+      for (int oa = 0; oa < m; ++oa) {
+        const int a = ord[oa];
+        const MatX& Ja = J[a];
+        const int cols = static_cast<int>(Ja.cols());
+        for (int c = 0; c < cols; ++c) {
+          const double v = Ja(r, c);
+          if (v != 0.0) nz.push_back({a, c, v});
+        }
+      }
+      if (nz.empty()) continue;
+      const double er = e[r];
+      const int n_nz = static_cast<int>(nz.size());
+      for (int p = 0; p < n_nz; ++p) {
+        const NormalEquations::RowEntry P = nz[p];
+        ne->g_[ne->var_offsets_[keys[P.key_index]] + P.col] += P.value * er;
+        const int row_base = P.key_index * m;
+        for (int q = 0; q <= p; ++q) {
+          const NormalEquations::RowEntry& Q = nz[q];
+          const int bi = row_base + Q.key_index;
+          blk[bi][P.col + static_cast<long>(Q.col) * lds[bi]] += P.value * Q.value;
         }
       }
     }

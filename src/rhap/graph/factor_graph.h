@@ -121,10 +121,13 @@ class NormalEquations {
   std::vector<VecX> trial_e_;  // evaluate_trial() output (swapped in on accept)
   std::vector<std::vector<MatX>> trial_J_;
   std::vector<const VecX*> x_;
-  std::vector<std::vector<int>> nz_cols_;  // non-zero columns of each Jacobian (scratch)
-  std::vector<int> rows_;                  // contributing rows of the current factor (scratch)
-  std::vector<MatX> Jc_;                   // its Jacobians restricted to those rows (scratch)
-  VecX ec_;                                // its residual restricted to those rows (scratch)
+  // A non-zero entry of one Jacobian row: ∂e_r/∂x[key_index][col] = value (assembly scratch).
+  struct RowEntry {
+    int key_index;
+    int col;
+    double value;
+  };
+  std::vector<RowEntry> row_nz_;
 };
 
 }  // namespace rhap::graph

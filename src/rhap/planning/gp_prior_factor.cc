@@ -1,7 +1,8 @@
 #include "rhap/planning/gp_prior_factor.h"
 
+#include "rhap/core/error.h"
 #include "rhap/gp/constant_velocity.h"
-#include "rhap/gp/lie_prior.h"
+#include "rhap/gp/se2.h"
 
 namespace rhap::planning {
 
@@ -10,34 +11,68 @@ GpPriorFactor::GpPriorFactor(int key_i, int key_ip1, robot::BaseType base, doubl
     : graph::Factor({key_i, key_ip1}, 2 * static_cast<int>(Qc.rows())),
       base_(base),
       dt_s_(dt_s),
-      R_(gp::sqrt_information(dt_s, Qc)) {}
+      R_(gp::sqrt_information(dt_s, Qc)) {
+  const int d = dim() / 2;
+  check(base_ == robot::BaseType::kVector || d >= 3, "GpPriorFactor",
+        "an SE(2) base needs dof >= 3, got " + std::to_string(d));
+  if (base_ == robot::BaseType::kVector) {
+    J_i_const_ = R_ * gp::phi(dt_s_, d);
+    J_ip1_const_ = -R_;
+  } else {
+    MatX Jvi = MatX::Zero(2 * d, d), Jvj = MatX::Zero(2 * d, d);
+    Jvi.topRows(d).diagonal().setConstant(-dt_s_);
+    Jvi.bottomRows(d).diagonal().setConstant(-1.0);
+    Jvj.bottomRows(d).diagonal().setConstant(1.0);
+    J_i_const_ = R_ * Jvi;
+    J_ip1_const_ = R_ * Jvj;
+  }
+}
 
 void GpPriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
                              std::vector<MatX>* J) const {
   const int d = dim() / 2;
-  thread_local MatX Ji, Jj, Jqi, Jvi, Jqj, Jvj;  // scratch reused across calls
+  const VecX& xi = *x[0];
+  const VecX& xj = *x[1];
+  if (xi.size() != 2 * d || xj.size() != 2 * d) {
+    throw Error("GpPriorFactor: states have sizes " + std::to_string(xi.size()) + " and " +
+                std::to_string(xj.size()) + "; expected " + std::to_string(2 * d));
+  }
+  thread_local VecX raw;  // scratch reused across calls
+  raw.resize(2 * d);
   if (base_ == robot::BaseType::kVector) {
-    e->noalias() =
-        R_ * gp::linear_prior_error(*x[0], *x[1], dt_s_, J ? &Ji : nullptr, J ? &Jj : nullptr);
+    // e = R·(Φ(Δt)·x_i − x_{i+1}).
+    raw = xi - xj;
+    raw.head(d) += dt_s_ * xi.tail(d);
+    e->noalias() = R_ * raw;
     if (J) {
-      (*J)[0].noalias() = R_ * Ji;
-      (*J)[1].noalias() = R_ * Jj;
+      (*J)[0] = J_i_const_;
+      (*J)[1] = J_ip1_const_;
     }
     return;
   }
-  const bool jac = J != nullptr;
-  e->noalias() =
-      R_ * gp::lie_prior_error(x[0]->head(d), x[0]->tail(d), x[1]->head(d), x[1]->tail(d), dt_s_,
-                               jac ? &Jqi : nullptr, jac ? &Jvi : nullptr, jac ? &Jqj : nullptr,
-                               jac ? &Jvj : nullptr);
-  if (jac) {
-    Ji.resize(2 * d, 2 * d);
-    Jj.resize(2 * d, 2 * d);
-    Ji << Jqi, Jvi;
-    Jj << Jqj, Jvj;
-    (*J)[0].noalias() = R_ * Ji;
-    (*J)[1].noalias() = R_ * Jj;
-  }
+  // e = R·[r − Δt·v_i; v_{i+1} − v_i] with r = [Log(between(base_i, base_{i+1})); joints_{i+1} −
+  // joints_i] (gp::lie_prior_error, the oracle in the tests).
+  gp::se2::Mat3 J_b_a, J_b_b, J_l_b;
+  const Vec3 b =
+      gp::se2::between(xi.head<3>(), xj.head<3>(), J ? &J_b_a : nullptr, J ? &J_b_b : nullptr);
+  raw.head<3>() = gp::se2::log(b, J ? &J_l_b : nullptr);
+  raw.segment(3, d - 3) = xj.segment(3, d - 3) - xi.segment(3, d - 3);
+  raw.head(d) -= dt_s_ * xi.tail(d);
+  raw.tail(d) = xj.tail(d) - xi.tail(d);
+  e->noalias() = R_ * raw;
+  if (!J) return;
+  // q columns: R.leftCols(d)·J_r_q with J_r_q = diag(A, ∓I); q̇ columns constant.
+  const gp::se2::Mat3 A_i = J_l_b * J_b_a, A_j = J_l_b * J_b_b;
+  MatX& Ji = (*J)[0];
+  MatX& Jj = (*J)[1];
+  Ji.resize(2 * d, 2 * d);
+  Jj.resize(2 * d, 2 * d);
+  Ji.leftCols<3>().noalias() = R_.leftCols<3>() * A_i;
+  Jj.leftCols<3>().noalias() = R_.leftCols<3>() * A_j;
+  Ji.middleCols(3, d - 3) = -R_.middleCols(3, d - 3);
+  Jj.middleCols(3, d - 3) = R_.middleCols(3, d - 3);
+  Ji.rightCols(d) = J_i_const_;
+  Jj.rightCols(d) = J_ip1_const_;
 }
 
 }  // namespace rhap::planning

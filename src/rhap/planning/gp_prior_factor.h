@@ -9,6 +9,9 @@
 
 namespace rhap::planning {
 
+// The whitened Jacobians are R·Φ(Δt) and −R (constant) for vector robots; for the SE(2) base only
+// the columns of q_i, q_{i+1} change, through the 3×3 SE(2) block of Log (the rest is constant),
+// so evaluation precomputes the constant parts and never multiplies dense 2d×2d matrices.
 class GpPriorFactor final : public graph::Factor {
  public:
   GpPriorFactor(int key_i, int key_ip1, robot::BaseType base, double dt_s, const MatX& Qc);
@@ -20,6 +23,9 @@ class GpPriorFactor final : public graph::Factor {
   robot::BaseType base_;
   double dt_s_;
   MatX R_;  // upper-triangular, RᵀR = Q(Δt)⁻¹
+  // Constant whitened Jacobian parts: vector form R·Φ and −R; SE(2) form the q̇ columns
+  // R·[−Δt·I; −I] (x_i) and R·[0; I] (x_{i+1}).
+  MatX J_i_const_, J_ip1_const_;
 };
 
 }  // namespace rhap::planning

@@ -30,16 +30,16 @@ InterpolatedObstacleFactor<D>::InterpolatedObstacleFactor(
 template <int D>
 void InterpolatedObstacleFactor<D>::evaluate(const std::vector<const VecX*>& x, VecX* e,
                                              std::vector<MatX>* J) const {
-  VecX q;
-  MatX J_q_xi, J_q_xj, J_h_q;
+  thread_local VecX q;  // scratch reused across calls (no allocation in the solver loop)
+  thread_local MatX J_q_xi, J_q_xj, J_h_q;
   interpolate_state(robot_->base_type(), *x[0], *x[1], interp_, &q, nullptr, J ? &J_q_xi : nullptr,
                     J ? &J_q_xj : nullptr);
   sphere_hinges<D>(*robot_, *field_, t_s_, params_.epsilon_m, q, e, J ? &J_h_q : nullptr);
   *e /= params_.sigma;
   if (J) {
     J_h_q /= params_.sigma;
-    (*J)[0] = J_h_q * J_q_xi;
-    (*J)[1] = J_h_q * J_q_xj;
+    (*J)[0].noalias() = J_h_q * J_q_xi;
+    (*J)[1].noalias() = J_h_q * J_q_xj;
   }
 }
 
@@ -65,12 +65,22 @@ InterpolatedVelocityLimitFactor::InterpolatedVelocityLimitFactor(int key_i, int 
 void InterpolatedVelocityLimitFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
                                                std::vector<MatX>* J) const {
   const int d = dim();
-  VecX v;
-  MatX J_v_xi, J_v_xj;
-  interpolate_state(base_, *x[0], *x[1], interp_, nullptr, &v, nullptr, nullptr,
-                    J ? &J_v_xi : nullptr, J ? &J_v_xj : nullptr);
+  thread_local VecX v;  // scratch reused across calls
+  thread_local MatX J_v_xi, J_v_xj;
+  interpolate_state(base_, *x[0], *x[1], interp_, nullptr, &v);
   e->setZero(d);
   if (J) {
+    // The Jacobian of q̇(τ) only matters when some hinge is active (rarely: it is computed then).
+    bool active = false;
+    for (int j = 0; j < d && !active; ++j) {
+      double sign = 0.0;
+      active = limit_hinge(v[j], -velocity_max_[j], velocity_max_[j], threshold_, &sign) != 0.0 ||
+               sign != 0.0;
+    }
+    if (active) {
+      interpolate_state(base_, *x[0], *x[1], interp_, nullptr, nullptr, nullptr, nullptr, &J_v_xi,
+                        &J_v_xj);
+    }
     (*J)[0].setZero(d, 2 * d);
     (*J)[1].setZero(d, 2 * d);
   }
