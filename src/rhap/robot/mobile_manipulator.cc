@@ -39,7 +39,7 @@ void MobileManipulator::frames(const VecX& q, Pose3* arm_base, std::vector<Pose3
     torso.translation().z() += params_.reverse_lift ? -q[3] : q[3];
   }
   *arm_base = torso * params_.torso_T_arm;
-  std::vector<Pose3> arm_frames;
+  thread_local std::vector<Pose3> arm_frames;  // scratch reused across calls (no allocation)
   arm_.link_poses(q.segment(arm_offset_, arm_.dof()), *arm_base, &arm_frames);
   all->resize(num_links());
   (*all)[0] = base;
