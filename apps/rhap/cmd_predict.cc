@@ -52,6 +52,7 @@ struct EvalOptions {
   int velocity_steps = 0;
   bool per_horizon = false;
   std::string completeness = "window";
+  std::string resampling;
   std::string shard = "0/1";
   bool json = false;
   std::string plot, out;
@@ -210,6 +211,12 @@ int run_eval(const EvalOptions& o) {
   check(o.protocol == "atlas" || o.protocol == "atlas-causal", "--protocol",
         "'" + o.protocol + "' is not atlas or atlas-causal");
   protocol.step_s = o.data.step_s;
+  // Frame-numbered files fall into ATLAS's step bins; free timestamps (CSV) are interpolated.
+  const std::string resampling =
+      o.resampling.empty() ? (in.dataset.frame_period_s > 0 ? "bins" : "linear") : o.resampling;
+  check(resampling == "bins" || resampling == "linear", "--resampling",
+        "'" + resampling + "' is not bins or linear");
+  protocol.resampling = resampling == "bins" ? Resampling::kAtlasBins : Resampling::kLinear;
   check(o.completeness == "window" || o.completeness == "agent", "--completeness",
         "'" + o.completeness + "' is not window or agent");
   protocol.completeness = o.completeness == "agent" ? Completeness::kAgent : Completeness::kWindow;
@@ -305,6 +312,8 @@ Command add_predict(CLI::App& root) {
                    "window: drop a window when anyone in view is incomplete (ATLAS); agent: score "
                    "each complete person, others are context")
       ->default_val("window");
+  eval->add_option("--resampling", o->resampling,
+                   "bins (ATLAS, default for atlas/eth) or linear (default for csv)");
   eval->add_option("--sf-params", o->sf_params, "social-force parameters: default, thor1, thor3")
       ->default_val("default");
   eval->add_option("--preset", o->preset, "rhap parameters: thor (Qc 0.05) or oxford-ihm (Qc 0.2)")

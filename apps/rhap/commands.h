@@ -19,5 +19,7 @@ Command add_bench(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_plan(CLI::App& root);
 Command add_predict(CLI::App& root);
+Command add_dataset(CLI::App& root);
+Command add_goals(CLI::App& root);
 
 }  // namespace rhap::cli

@@ -1,8 +1,10 @@
 #include "rhap/io/datasets.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -268,6 +270,43 @@ Dataset read_csv_tracks(const std::string& path) {
   });
   if (!header_seen) throw Error(path + ": empty CSV; expected the header `t_s,id,x_m,y_m`");
   return builder.finish(0.0);
+}
+
+void write_csv_tracks(const std::string& path, const Dataset& dataset) {
+  struct Row {
+    double t;
+    int id;
+    Vec2 p;
+  };
+  std::vector<Row> rows;
+  for (const TrackRecord& t : dataset.tracks)
+    for (size_t k = 0; k < t.times_s.size(); ++k)
+      rows.push_back({t.times_s[k], t.id, t.positions_m[k]});
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return a.t < b.t || (a.t == b.t && a.id < b.id);
+  });
+  std::ofstream out(path);
+  check(out.good(), path, "cannot open for writing");
+  out << "t_s,id,x_m,y_m\n";
+  char buf[96];
+  for (const Row& r : rows) {
+    std::snprintf(buf, sizeof buf, "%.4f,%d,%.4f,%.4f\n", r.t, r.id, r.p.x(), r.p.y());
+    out << buf;
+  }
+  check(out.good(), path, "write failed");
+}
+
+void write_points(const std::string& path, const std::vector<Vec2>& points,
+                  const std::string& comment) {
+  std::ofstream out(path);
+  check(out.good(), path, "cannot open for writing");
+  if (!comment.empty()) out << "# " << comment << "\n";
+  char buf[64];
+  for (const Vec2& p : points) {
+    std::snprintf(buf, sizeof buf, "%.4f %.4f\n", p.x(), p.y());
+    out << buf;
+  }
+  check(out.good(), path, "write failed");
 }
 
 std::vector<Vec2> read_points(const std::string& path) {

@@ -35,6 +35,13 @@ Dataset read_eth_txt(const std::string& path, double frame_period_s);
 // timestamps in seconds. Dataset::frame_period_s is 0.
 Dataset read_csv_tracks(const std::string& path);
 
+// Writes the rhap CSV read_csv_tracks reads (times in seconds: t = frame·frame_period_s when the
+// dataset is frame-numbered, i.e. times are written as stored). Rows in time order, then by id.
+// Throws rhap::Error naming the path when it cannot be written.
+void write_csv_tracks(const std::string& path, const Dataset& dataset);
+// Writes `x y` per line, with an optional leading '#' comment line.
+void write_points(const std::string& path, const std::vector<Vec2>& points,
+                  const std::string& comment = "");
 // Whitespace-separated `x y` per line (ATLAS destinations files). Lines starting with '#' are
 // comments.
 std::vector<Vec2> read_points(const std::string& path);

@@ -34,9 +34,9 @@ cv::Vec3b turbo(double u) {
   return lut.at<cv::Vec3b>(0, i);
 }
 
-std::string metres_label(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.2g m", v);
+std::string metres_label(double v, const std::string& unit = "m") {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.2g %s", v, unit.c_str());
   return buf;
 }
 
@@ -58,7 +58,7 @@ HeatmapCanvas render_distance_heatmap(const grid::Grid<float, 2>& sdf_m,
   const int nx = static_cast<int>(g.size.x()), ny = static_cast<int>(g.size.y());
   canvas.scale_px = std::max(1, (options.min_map_width_px + nx - 1) / nx);
   const int s = canvas.scale_px;
-  const int margin = 12, bar_w = 18, legend_w = 90;
+  const int margin = 12, bar_w = 18, legend_w = options.counts ? 130 : 90;
   const int title_h = options.title.empty() ? 0 : 28;
   canvas.map_left_px = margin;
   canvas.map_top_px = margin + title_h;
@@ -72,13 +72,16 @@ HeatmapCanvas render_distance_heatmap(const grid::Grid<float, 2>& sdf_m,
     for (int x = 0; x < nx; ++x) {
       const float d = sdf_m.at(Vec2i(x, y));
       cv::Vec3b colour;
-      if (!std::isfinite(d)) {
+      const bool none = options.counts && !(d > 0.0f);
+      if (none) {
+        colour = cv::Vec3b(235, 235, 235);
+      } else if (!std::isfinite(d)) {
         colour = d > 0 ? turbo(1.0) : cv::Vec3b(40, 40, 40);
       } else if (d <= 0.0f) {
         colour = cv::Vec3b(40, 40, 40);
       } else {
         colour = turbo(d / top);
-        if (options.contour_step_m > 0.0) {
+        if (options.contour_step_m > 0.0 && !options.counts) {
           // A contour where the cell and its left/lower neighbour lie on different bands.
           const auto band = [&](float v) { return std::floor(v / options.contour_step_m); };
           const float l = x > 0 ? sdf_m.at(Vec2i(x - 1, y)) : d;
@@ -111,11 +114,12 @@ HeatmapCanvas render_distance_heatmap(const grid::Grid<float, 2>& sdf_m,
     const int r = canvas.map_top_px + static_cast<int>(std::lround((1.0 - i / 4.0) * (map_h - 1)));
     cv::line(canvas.image, cv::Point(bar_x + bar_w, r), cv::Point(bar_x + bar_w + 4, r),
              cv::Scalar(0, 0, 0));
-    cv::putText(canvas.image, metres_label(v), cv::Point(bar_x + bar_w + 7, r + 4),
+    cv::putText(canvas.image, metres_label(v, options.unit), cv::Point(bar_x + bar_w + 7, r + 4),
                 cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
-  cv::putText(canvas.image, "obstacle", cv::Point(bar_x, canvas.map_top_px + map_h + 16),
-              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+  cv::putText(canvas.image, options.counts ? "none" : "obstacle",
+              cv::Point(bar_x, canvas.map_top_px + map_h + 16), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
 
   // 1 m scale bar under the map (shorter when the map is narrower than 2 m).
   double bar_m = 1.0;

@@ -15,6 +15,10 @@ struct HeatmapOptions {
   int min_map_width_px = 640;   // each cell is scaled up by an integer factor to at least this
   double contour_step_m = 0.5;  // iso-distance lines every this many metres; 0 = none
   std::string title;            // drawn at the top when not empty
+  // Counts instead of distances (e.g. goal-discovery visits): cells <= 0 are drawn light grey as
+  // "none" instead of dark as "obstacle", and the colour bar is labelled with `unit`.
+  bool counts = false;
+  std::string unit = "m";  // colour-bar unit
 };
 
 // The picture and the mapping from world coordinates to its pixels.

@@ -48,7 +48,10 @@ class SceneObstacleField final : public distance::DistanceField2 {
 
 }  // namespace
 
-GpPredictorParams::GpPredictorParams() { lm.lambda_initial = 0.01; }
+GpPredictorParams::GpPredictorParams() {
+  lm.lambda_initial = 0.01;
+  intention.min_probability = 0.3;
+}
 
 GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   GpPredictorParams p;

@@ -1,0 +1,108 @@
+#pragma once
+// Simulated people who walk goal to goal around obstacles: a social-force-like rule per walker,
+//   a = (v_des − v)/τ + Σ_j A_p·e^{(r_i + r_j − d_ij)/B_p}·n_ij + A_o·e^{(r_i − d_o)/B_o}·∇d_o
+//       + [d_r < react] A_r·e^{(r_i + r_r − d_r)/B_r}·n_r,
+//   v_des = s·dir_nav(p),  s = s_pref·max(min_fraction, min(1, D_goal/slow_radius)),
+// with dir_nav from the goal's geodesic NavigationField, ‖v‖ ≤ max_speed_factor·s_pref, explicit
+// Euler substeps. A walker reaching its goal (geodesic distance < arrival_radius_m, or held up for
+// 2 s within slow_radius_m of it) pauses for a uniform random time, then walks to the next goal of
+// its route (or a random other goal, preferring goals no one else is at or heading for). The
+// robot is avoided only within robot_react_distance_m: people give way at close range, they are
+// not scripted to dodge.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "rhap/core/shapes.h"
+#include "rhap/distance/grid_field.h"
+#include "rhap/sim/navigation.h"
+
+namespace rhap::sim {
+
+struct WalkerParams {
+  double speed_min_mps = 1.0;  // preferred speed s_pref ~ U[min, max], drawn per trip
+  double speed_max_mps = 1.4;
+  double relaxation_time_s = 0.5;    // τ
+  double radius_m = 0.3;             // r_i (the person cylinder)
+  double slow_radius_m = 1.2;        // walkers slow down this close (geodesic) to a goal
+  double min_speed_fraction = 0.25;  // ... to no less than this fraction of s_pref
+  double arrival_radius_m = 0.25;    // a goal this close is reached
+  double pause_min_s = 1.0;          // pause at a goal ~ U[min, max]
+  double pause_max_s = 5.0;
+  double person_repulsion_mps2 = 2.0;    // A_p
+  double person_range_m = 0.3;           // B_p
+  double obstacle_repulsion_mps2 = 3.0;  // A_o
+  double obstacle_range_m = 0.12;        // B_o
+  double robot_repulsion_mps2 = 4.0;     // A_r
+  double robot_range_m = 0.25;           // B_r
+  double robot_react_distance_m = 1.2;   // the robot is ignored farther than this
+  double max_speed_factor = 1.3;         // ‖v‖ ≤ this·s_pref
+  double max_substep_s = 0.05;           // Euler substep
+  NavigationParams navigation;           // walkable clearance, lookahead
+  // Throws rhap::Error naming the field.
+  void validate() const;
+};
+
+// One simulated person.
+struct WalkerSpec {
+  int id = 0;
+  Vec2 start_m = Vec2::Zero();
+  std::vector<int> route;      // goal indices in order; empty = random goals forever
+  bool loop = false;           // restart the route after its last goal
+  double start_delay_s = 0.0;  // stands still (not yet present) until this time
+  double speed_mps = 0.0;      // preferred speed; 0 = drawn from [speed_min, speed_max] per trip
+};
+
+struct WalkerState {
+  // kWaiting: not yet present; kDone: standing at the route's last goal (still present).
+  enum class Phase { kWaiting, kWalking, kPausing, kDone };
+  int id = 0;
+  Phase phase = Phase::kWaiting;
+  Vec2 position_m = Vec2::Zero();
+  Vec2 velocity_mps = Vec2::Zero();
+  int goal = -1;           // index of the goal walked to (or paused at), −1 before the first
+  int route_position = 0;  // next entry of the route
+  double preferred_speed_mps = 0.0;
+  double pause_left_s = 0.0;
+  double stalled_s = 0.0;  // time walking at < 0.1 m/s (held up near a goal counts as arrival)
+  int goals_reached = 0;
+  bool present() const { return phase != Phase::kWaiting; }
+};
+
+class WalkerWorld {
+ public:
+  // sdf_m: the floor's signed distance field (the walkers' map); goals must be walkable-reachable
+  // points inside it (rhap::Error otherwise, naming the goal).
+  WalkerWorld(grid::Grid<float, 2> sdf_m, std::vector<Vec2> goals_m, WalkerParams params,
+              uint64_t seed);
+  // Adds a walker (rhap::Error for a start inside an obstacle, an unknown goal index, a
+  // negative delay or speed).
+  void add(const WalkerSpec& spec);
+  // Advances the world by dt_s; `robot` are the robot's discs (base footprint) at this time.
+  void step(double dt_s, const std::vector<Disc>& robot = {});
+  double time_s() const { return time_s_; }
+  const std::vector<WalkerState>& walkers() const { return states_; }
+  const std::vector<Vec2>& goals() const { return goals_; }
+  // Arrivals per goal so far.
+  const std::vector<int>& arrivals() const { return arrivals_; }
+  const WalkerParams& params() const { return params_; }
+  const NavigationField& navigation(int goal) const { return *nav_[goal]; }
+  const distance::GridDistanceField2& field() const { return field_; }
+
+ private:
+  void start_trip(size_t i);
+  void substep(double h, const std::vector<Disc>& robot);
+
+  WalkerParams params_;
+  distance::GridDistanceField2 field_;
+  std::vector<Vec2> goals_;
+  std::vector<std::unique_ptr<NavigationField>> nav_;
+  std::vector<WalkerSpec> specs_;
+  std::vector<WalkerState> states_;
+  std::vector<int> arrivals_;
+  std::mt19937_64 rng_;
+  double time_s_ = 0.0;
+};
+
+}  // namespace rhap::sim

@@ -1,0 +1,139 @@
+#include "rhap/sim/walkers.h"
+
+#include <gtest/gtest.h>
+
+#include "rhap/core/error.h"
+#include "rhap/distance/edt.h"
+#include "rhap/io/scene.h"
+#include "rhap/prediction/baselines.h"
+#include "rhap/prediction/evaluate.h"
+#include "rhap/prediction/goals.h"
+#include "rhap/prediction/gp_predictor.h"
+#include "rhap/sim/arena.h"
+#include "rhap/sim/walker_dataset.h"
+
+namespace rhap::sim {
+namespace {
+
+grid::Grid<float, 2> arena_sdf() {
+  return distance::signed_distance(io::rasterise2(oxford_ihm_arena()));
+}
+
+TEST(Walkers, FollowTheirRouteAroundObstaclesAtHumanSpeeds) {
+  const auto sdf = arena_sdf();
+  WalkerWorld world(sdf, oxford_ihm_goals(), WalkerParams{}, 7);
+  WalkerSpec spec;
+  spec.id = 1;
+  spec.start_m = oxford_ihm_goals()[0];
+  spec.route = {1, 3, 2};
+  world.add(spec);
+  double max_speed = 0.0, min_clearance = INFINITY;
+  for (int i = 0; i < 900 && world.walkers()[0].phase != WalkerState::Phase::kDone; ++i) {
+    world.step(0.1);
+    const WalkerState& s = world.walkers()[0];
+    max_speed = std::max(max_speed, s.velocity_mps.norm());
+    min_clearance = std::min(min_clearance, world.field().distance(s.position_m));
+  }
+  const WalkerState& s = world.walkers()[0];
+  EXPECT_EQ(s.phase, WalkerState::Phase::kDone);
+  EXPECT_EQ(s.goals_reached, 3);
+  EXPECT_LT((s.position_m - oxford_ihm_goals()[2]).norm(), 0.6);
+  EXPECT_GT(max_speed, 0.9);
+  EXPECT_LT(max_speed, 1.4 * 1.3 + 1e-9);
+  EXPECT_GT(min_clearance, 0.1);  // never inside furniture
+  EXPECT_EQ(world.arrivals()[1], 1);
+}
+
+TEST(Walkers, GiveWayToTheRobotOnlyAtCloseRange) {
+  const auto sdf = arena_sdf();
+  WalkerParams p;
+  WalkerSpec spec;
+  spec.id = 1;
+  spec.start_m = Vec2(0.6, -2.0);
+  spec.route = {0};  // up to the door, straight past x ≈ 0.5
+  spec.speed_mps = 1.2;
+  // A robot far off the path changes nothing; one on the path is walked around.
+  for (const Vec2& robot : {Vec2(-2.0, -2.5), Vec2(0.45, 1.0)}) {
+    WalkerWorld world(sdf, oxford_ihm_goals(), p, 3);
+    WalkerWorld alone(sdf, oxford_ihm_goals(), p, 3);
+    world.add(spec);
+    alone.add(spec);
+    double closest = INFINITY, deviation = 0.0;
+    for (int i = 0; i < 100; ++i) {
+      world.step(0.1, {Disc{robot, 0.25}});
+      alone.step(0.1);
+      closest = std::min(closest, (world.walkers()[0].position_m - robot).norm());
+      deviation = std::max(deviation,
+                           (world.walkers()[0].position_m - alone.walkers()[0].position_m).norm());
+    }
+    if (robot.x() < -1.0) {
+      EXPECT_LT(deviation, 1e-9);
+    } else {
+      EXPECT_GT(closest, 0.25 + 0.3 - 0.1);  // little or no overlap of person and robot discs
+      EXPECT_GT(deviation, 0.1);
+    }
+  }
+}
+
+TEST(Walkers, BadInputIsAnError) {
+  const auto sdf = arena_sdf();
+  EXPECT_THROW(WalkerWorld(sdf, {Vec2(0.0, 0.0), Vec2(-0.45, -1.7)}, WalkerParams{}, 1),
+               Error);  // a goal inside the round table
+  WalkerWorld world(sdf, oxford_ihm_goals(), WalkerParams{}, 1);
+  WalkerSpec inside;
+  inside.start_m = Vec2(-0.45, -1.7);
+  EXPECT_THROW(world.add(inside), Error);
+  WalkerSpec bad_route;
+  bad_route.route = {9};
+  EXPECT_THROW(world.add(bad_route), Error);
+  EXPECT_THROW(world.step(0.0), Error);
+  WalkerParams p;
+  p.speed_max_mps = 0.5;  // below speed_min
+  EXPECT_THROW(WalkerWorld(sdf, oxford_ihm_goals(), p, 1), Error);
+}
+
+// The acceptance tests on generated Oxford-IHM-like data: goal discovery finds the true
+// goals, and the full predictor beats CVM from 3.2 s on.
+TEST(WalkerDataset, GoalDiscoveryFindsTheTrueGoalsAndRhapBeatsCvm) {
+  const auto sdf = arena_sdf();
+  WalkerDatasetParams p;
+  p.duration_s = 360.0;
+  const WalkerDataset d = generate_walker_dataset(sdf, oxford_ihm_goals(), p, 11);
+  ASSERT_EQ(d.dataset.tracks.size(), 2u);
+  for (int v : d.visits) EXPECT_GE(v, 5);
+
+  prediction::GoalMap map = prediction::GoalMap::covering(Vec2(-2.7, -3.4), Vec2(2.2, 4.2));
+  for (const auto& t : d.dataset.tracks) {
+    std::vector<prediction::TrackSample> s;
+    for (size_t k = 0; k < t.times_s.size(); ++k) s.push_back({t.times_s[k], t.positions_m[k]});
+    map.observe(s);
+  }
+  const std::vector<Vec2> found = map.goal_positions();
+  EXPECT_EQ(found.size(), d.goals_m.size());
+  for (const Vec2& g : d.goals_m) {
+    double best = INFINITY;
+    for (const Vec2& f : found) best = std::min(best, (f - g).norm());
+    EXPECT_LT(best, 0.5) << "true goal " << g.transpose();
+  }
+
+  prediction::ProtocolParams protocol;
+  protocol.resampling = prediction::Resampling::kLinear;
+  prediction::EvaluationParams ep;
+  ep.context.goals_m = d.goals_m;
+  ep.context.obstacles = std::make_shared<distance::GridDistanceField2>(sdf);
+  const prediction::CvmPredictor cvm;
+  const prediction::GpPredictor rhap(prediction::GpPredictorParams::paper_oxford_ihm());
+  const prediction::EvaluationTable t =
+      prediction::evaluate(d.dataset, protocol, {&cvm, &rhap}, ep);
+  ASSERT_EQ(t.methods.size(), 2u);
+  ASSERT_GT(t.methods[0].cells[0].problems(), 300);
+  for (size_t h = 1; h < ep.horizons_s.size(); ++h) {
+    const auto& c = t.methods[0].cells[h];
+    const auto& r = t.methods[1].cells[h];
+    EXPECT_LT(r.ade_m.mean(), 0.9 * c.ade_m.mean()) << c.horizon_s << " s";
+    EXPECT_LT(r.fde_m.mean(), 0.9 * c.fde_m.mean()) << c.horizon_s << " s";
+  }
+}
+
+}  // namespace
+}  // namespace rhap::sim
