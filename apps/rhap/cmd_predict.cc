@@ -306,8 +306,8 @@ Command add_predict(CLI::App& root) {
   eval->add_option("--protocol", o->protocol, "atlas (centred smoothing) or atlas-causal")
       ->default_val("atlas");
   eval->add_option("--step", o->data.step_s, "protocol step in s")->default_val(0.4);
-  eval->add_option("--per-horizon", o->per_horizon,
-                   "extract windows per horizon (ATLAS runs one experiment per horizon)");
+  eval->add_flag("--per-horizon", o->per_horizon,
+                 "extract windows per horizon (ATLAS runs one experiment per horizon)");
   eval->add_option("--completeness", o->completeness,
                    "window: drop a window when anyone in view is incomplete (ATLAS); agent: score "
                    "each complete person, others are context")

@@ -41,8 +41,9 @@ void DatasetOptions::add_to(CLI::App* app, bool with_map) {
                   "seconds per file frame (atlas/eth; default: the median frame gap = one step)");
   app->add_option("--goals", goals_path, "goal file, `x y` per line (default: discover goals)");
   app->add_option("--goal-margin", goal_margin_m,
-                  "drop file goals farther than this (m) outside the tracks' box (reported)")
-      ->default_val(5.0);
+                  "drop file goals farther than this (m) outside the tracks' box (reported); 0 = "
+                  "max(20 m, the box diagonal)")
+      ->default_val(0.0);
   app->add_option("--goal-cell", goal_map.cell_size_m, "goal discovery cell size (m)")
       ->default_val(0.5);
   if (with_map) {
@@ -100,14 +101,17 @@ DatasetInput load_dataset_input(const DatasetOptions& o, bool with_map) {
   }
 
   if (!o.goals_path.empty()) {
+    check(std::isfinite(o.goal_margin_m) && o.goal_margin_m >= 0, "--goal-margin", "must be >= 0");
+    const double margin =
+        o.goal_margin_m > 0 ? o.goal_margin_m : std::max(20.0, (in.max_m - in.min_m).norm());
     for (const Vec2& g : io::read_points(o.goals_path)) {
-      const bool inside = (g.array() >= in.min_m.array() - o.goal_margin_m).all() &&
-                          (g.array() <= in.max_m.array() + o.goal_margin_m).all();
+      const bool inside = (g.array() >= in.min_m.array() - margin).all() &&
+                          (g.array() <= in.max_m.array() + margin).all();
       (inside ? in.goals_m : in.dropped_goals_m).push_back(g);
     }
     for (const Vec2& g : in.dropped_goals_m) {
       std::cerr << "rhap: " << o.goals_path << ": goal (" << g.x() << ", " << g.y()
-                << ") lies more than " << o.goal_margin_m
+                << ") lies more than " << margin
                 << " m outside the tracks' box; not used (see --goal-margin)\n";
     }
     check(!in.goals_m.empty(), o.goals_path, "no goal lies near the tracks (see --goal-margin)");

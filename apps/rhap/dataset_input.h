@@ -17,7 +17,9 @@ struct DatasetOptions {
   double frame_period_s = 0.0;  // seconds per file frame; 0 = infer (one median frame gap = step)
   double step_s = 0.4;          // the protocol step the inference assumes
   std::string goals_path;       // `x y` per line; empty = discover from the dataset
-  double goal_margin_m = 5.0;   // file goals farther than this outside the tracks' box are dropped
+  // File goals farther than this outside the tracks' box are dropped (placeholders such as
+  // Hotel's (0, −2.7e5)); 0 = max(20 m, the box's diagonal).
+  double goal_margin_m = 0.0;
   std::string map_path, homography_path, obstacles_path;
   double map_cell_m = 0.1;
   prediction::GoalMapParams goal_map;  // discovery (cell 0.5 m, v_thres 0.3 m/s, ½·N_max)

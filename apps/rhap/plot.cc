@@ -29,7 +29,7 @@ double nice_step(double range, int n) {
 }
 
 void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p) {
-  const int left = 70, right = 15, top = 35, bottom = 50;
+  const int left = 70, right = 15, top = 45, bottom = 50;
   const cv::Rect box(area.x + left, area.y + top, area.width - left - right,
                      area.height - top - bottom);
   double x0 = INFINITY, x1 = -INFINITY, y0 = 0.0, y1 = -INFINITY;
@@ -65,8 +65,10 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p) {
                 ink, 1, cv::LINE_AA);
   }
   cv::rectangle(img, box, ink, 1);
-  cv::putText(img, p.title, cv::Point(box.x, area.y + 22), cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1,
-              cv::LINE_AA);
+  int baseline = 0;
+  const cv::Size title = cv::getTextSize(p.title, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline);
+  cv::putText(img, p.title, cv::Point(box.x + (box.width - title.width) / 2, area.y + 18),
+              cv::FONT_HERSHEY_SIMPLEX, 0.55, ink, 1, cv::LINE_AA);
   cv::putText(img, p.x_label, cv::Point(box.x + box.width / 2 - 40, box.y + box.height + 40),
               cv::FONT_HERSHEY_SIMPLEX, 0.45, ink, 1, cv::LINE_AA);
   cv::putText(img, p.y_label, cv::Point(area.x + 5, box.y - 8), cv::FONT_HERSHEY_SIMPLEX, 0.45, ink,
