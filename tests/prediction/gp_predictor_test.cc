@@ -168,6 +168,15 @@ TEST(GpPredictor, PositionsAtAnyTimeInterpolateTheSupports) {
   EXPECT_EQ(p.position_at(0.0), p.position_at(10.0));
 }
 
+TEST(GpPredictor, APersonOutsideTheMapWalksOnUnhindered) {
+  // The map covers x ∈ [−2, 10], y ∈ [−3, 3]; the person walks at y = 5, outside it, along +x.
+  PredictionScene scene = one_person(walking(Vec2(0, 5), Vec2(1.0, 0.0)));
+  scene.obstacles = box_field(Box2{Vec2(3.0, -0.5), Vec2(3.6, 0.5)});
+  const Prediction gp = GpPredictor().predict(scene, 20);
+  const Prediction cvm = CvmPredictor().predict(scene, 20);
+  for (int k = 0; k < 20; ++k) EXPECT_LT((gp[0][k] - cvm[0][k]).norm(), 1e-6) << k;
+}
+
 TEST(GpPredictor, BadInputIsAnError) {
   PredictionScene empty = one_person(ObservedTrack{4, {}});
   EXPECT_THROW(GpPredictor().predict(empty, 5), Error);
