@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "rhap/core/error.h"
@@ -142,6 +143,77 @@ TEST(GridField, SingleVoxelAxisIsHandled) {
   EXPECT_NEAR(J.x(), 1.0, 1e-6);
   EXPECT_NEAR(field.distance(Vec3(0.2, 0.2, 0.3), &J), 0.2 - 0.3, 1e-7);
   EXPECT_NEAR(J.z(), -1.0, 1e-9);
+}
+
+// The field as specified in grid_field.h, built from interpolate_grid() alone (the oracle of
+// GridDistanceField::distance's fast inside-the-box path): clamp to the box of voxel centres,
+// interpolate there, extend by ∓‖p − c‖ outside.
+template <int D>
+double reference_distance(const grid::Grid<float, D>& v, Outside outside, const Vec<D>& p,
+                          Vec<D>* J) {
+  const grid::GridGeometry<D>& g = v.geometry();
+  const Vec<D> c = g.continuous_index(p);
+  Vec<D> cc = c;
+  bool clamped[D];
+  bool out = false;
+  for (int a = 0; a < D; ++a) {
+    cc[a] = std::clamp(c[a], 0.0, static_cast<double>(g.size[a] - 1));
+    clamped[a] = cc[a] != c[a];
+    out |= clamped[a];
+  }
+  double d = interpolate_grid(v, cc, J);
+  if (!std::isfinite(d) || !out) return d;
+  const Vec<D> delta = p - (g.origin_m + cc.cwiseProduct(g.voxel_size_m));
+  const double beyond = delta.norm();
+  const double sign = outside == Outside::kFree ? 1.0 : -1.0;
+  d += sign * beyond;
+  if (J) {
+    for (int a = 0; a < D; ++a) {
+      if (clamped[a]) (*J)[a] = 0.0;
+    }
+    if (beyond > 0.0) *J += sign * delta / beyond;
+  }
+  return d;
+}
+
+template <int D>
+void expect_matches_reference(const grid::GridGeometry<D>& g, uint64_t seed) {
+  Rng rng(seed);
+  grid::Grid<float, D> v(g);
+  for (int64_t l = 0; l < v.count(); ++l) {
+    // Mostly random values; a few +inf cells (no obstacle) to exercise the infinite answer.
+    v[l] = rng.uniform(0, 1) < 0.03 ? INFINITY : static_cast<float>(rng.uniform(-1, 2));
+  }
+  const Vec<D> lo = g.origin_m - 0.5 * g.voxel_size_m.cwiseProduct(g.size.template cast<double>());
+  const Vec<D> hi = g.last_centre_m() + 0.5 * (g.last_centre_m() - g.origin_m);
+  for (const Outside mode : {Outside::kRepel, Outside::kFree}) {
+    const GridDistanceField<D> field(v, mode);
+    for (int i = 0; i < 3000; ++i) {
+      Vec<D> p;
+      for (int a = 0; a < D; ++a) p[a] = rng.uniform(lo[a] - 0.2, hi[a] + 0.2);
+      if (i % 10 == 0) p = g.centre_m(g.unravel(i % g.count()));  // exactly on a voxel centre
+      if (i % 10 == 1) p = g.last_centre_m();                     // the last centre itself
+      if (i % 10 == 2) p = g.origin_m;                            // the first centre
+      Vec<D> J, Jr;
+      const double d = field.distance(p, &J);
+      const double dr = reference_distance(v, mode, p, &Jr);
+      const double d0 = field.distance(p);
+      ASSERT_EQ(std::isinf(d), std::isinf(dr)) << p.transpose();
+      // The fast path performs the same operations in the same order: equal bits.
+      EXPECT_EQ(d, dr) << p.transpose();
+      EXPECT_EQ(d0, dr) << p.transpose();
+      EXPECT_EQ(J, Jr) << p.transpose() << " | " << J.transpose() << " vs " << Jr.transpose();
+    }
+  }
+}
+
+TEST(GridField, FastPathEqualsInterpolateGridInsideAndOutside) {
+  expect_matches_reference<3>(
+      grid::GridGeometry3::make(Vec3i(9, 7, 5), Vec3(-0.3, 0.2, 0.1), Vec3(0.05, 0.1, 0.2)), 5);
+  expect_matches_reference<3>(grid::GridGeometry3::make(Vec3i(6, 5, 1), Vec3::Zero(), 0.1), 6);
+  expect_matches_reference<3>(grid::GridGeometry3::make(Vec3i(2, 2, 2), Vec3(1, 2, 3), 0.5), 7);
+  expect_matches_reference<2>(grid::GridGeometry2::make(Vec2i(11, 8), Vec2(-1, 0.5), 0.05), 8);
+  expect_matches_reference<2>(grid::GridGeometry2::make(Vec2i(1, 8), Vec2::Zero(), 0.1), 9);
 }
 
 }  // namespace

@@ -56,6 +56,61 @@ double interpolate_grid(const grid::Grid<float, D>& values, const Vec<D>& c, Vec
   return value;
 }
 
+namespace {
+
+// The multilinear interpolant of interpolate_grid() at a continuous index c strictly known to lie
+// in [0, size − 1] on every axis, with every size ≥ 2 (the planner's common case): the same
+// products and sums in the same order (so the same bits), without the per-axis clamping and
+// single-voxel branches, strides accumulated once, and no gradient work unless kGradient.
+template <int D, bool kGradient>
+double interpolate_inside(const float* values, const Veci<D>& size, const Vec<D>& voxel_m,
+                          const double (&c)[D], Vec<D>* J_d_p) {
+  int64_t base = 0;
+  int64_t stride = 1;
+  double t[D];
+  int64_t step[D];
+  for (int a = 0; a < D; ++a) {
+    int64_t i0 = static_cast<int64_t>(c[a]);  // c ≥ 0: truncation is floor
+    if (i0 > size[a] - 2) i0 = size[a] - 2;
+    t[a] = c[a] - static_cast<double>(i0);
+    step[a] = stride;
+    base += i0 * stride;
+    stride *= size[a];
+  }
+  double value = 0.0;
+  double grad[D] = {};
+  for (int corner = 0; corner < (1 << D); ++corner) {
+    int64_t l = base;
+    double w = 1.0;
+    double dw[D];
+    for (int a = 0; a < D; ++a) dw[a] = 1.0;
+    for (int a = 0; a < D; ++a) {
+      const bool hi = (corner >> a) & 1;
+      l += hi ? step[a] : 0;
+      const double wa = hi ? t[a] : 1.0 - t[a];
+      w *= wa;
+      if constexpr (kGradient) {
+        for (int b = 0; b < D; ++b) dw[b] *= (b == a) ? (hi ? 1.0 : -1.0) : wa;
+      }
+    }
+    const double v = values[l];
+    if (!std::isfinite(v)) {  // a cell touching an infinite value (no obstacle) answers it
+      if constexpr (kGradient) J_d_p->setZero();
+      return v;
+    }
+    value += w * v;
+    if constexpr (kGradient) {
+      for (int a = 0; a < D; ++a) grad[a] += dw[a] * v;
+    }
+  }
+  if constexpr (kGradient) {
+    for (int a = 0; a < D; ++a) (*J_d_p)[a] = grad[a] / voxel_m[a];
+  }
+  return value;
+}
+
+}  // namespace
+
 template <int D>
 GridDistanceField<D>::GridDistanceField(grid::Grid<float, D> sdf_m, Outside outside)
     : sdf_m_(std::move(sdf_m)), outside_(outside) {}
@@ -76,8 +131,23 @@ bool GridDistanceField<D>::in_interpolation_box(const Vec<D>& p_m) const {
 
 template <int D>
 double GridDistanceField<D>::distance(const Vec<D>& p_m, Vec<D>* J_d_p) const {
-  if (!p_m.allFinite()) throw Error("GridDistanceField::distance: query point is not finite");
   const grid::GridGeometry<D>& g = geometry();
+  // Fast path: inside the box of voxel centres (no extension), every axis with ≥ 2 voxels. A
+  // non-finite p fails the comparisons and takes the checked path below.
+  {
+    double c[D];
+    bool inside = true;
+    for (int a = 0; a < D; ++a) {
+      c[a] = (p_m[a] - g.origin_m[a]) / g.voxel_size_m[a];  // = continuous_index(p)
+      inside &= c[a] >= 0.0 && c[a] <= static_cast<double>(g.size[a] - 1) && g.size[a] >= 2;
+    }
+    if (inside) {
+      return J_d_p
+                 ? interpolate_inside<D, true>(sdf_m_.data(), g.size, g.voxel_size_m, c, J_d_p)
+                 : interpolate_inside<D, false>(sdf_m_.data(), g.size, g.voxel_size_m, c, nullptr);
+    }
+  }
+  if (!p_m.allFinite()) throw Error("GridDistanceField::distance: query point is not finite");
   const Vec<D> c = g.continuous_index(p_m);
   Vec<D> cc = c;
   bool clamped[D];
