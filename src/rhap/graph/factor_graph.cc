@@ -219,21 +219,36 @@ int FactorGraph::linearize_stored(const Values& values, NormalEquations* ne) con
         lds[a * m + b] = sl >= 0 ? static_cast<int>(ne->blocks_[sl].rows()) : 0;
       }
     }
-    std::vector<NormalEquations::RowEntry>& nz = ne->row_nz_;
-    for (int r = 0; r < e.size(); ++r) {
-      nz.clear();
-      for (int oa = 0; oa < m; ++oa) {
-        const int a = ord[oa];
-        const MatX& Ja = J[a];
-        const int cols = static_cast<int>(Ja.cols());
-        for (int c = 0; c < cols; ++c) {
-          const double v = Ja(r, c);
-          if (v != 0.0) nz.push_back({a, c, v});
+    // The columns holding a non-zero (a vectorised norm per column, in ascending key order): the
+    // row loop reads only those, so all-zero columns (obstacle factors' q̇ columns, spheres out of
+    // the band) and all-zero factors (inactive limit hinges) cost one pass over contiguous memory.
+    // Row entries are gathered without branches (each is written, the count advances past
+    // non-zeros): zero patterns defeat branch prediction.
+    std::vector<NormalEquations::ColumnRef>& cols_nz = ne->col_nz_;
+    cols_nz.clear();
+    for (int oa = 0; oa < m; ++oa) {
+      const int a = ord[oa];
+      const MatX& Ja = J[a];
+      for (int c = 0; c < Ja.cols(); ++c) {
+        if (Ja.col(c).squaredNorm() != 0.0) {
+          cols_nz.push_back({a, c, Ja.data() + static_cast<long>(c) * Ja.rows()});
         }
       }
-      if (nz.empty()) continue;
+    }
+    if (cols_nz.empty()) continue;
+    const int n_cols = static_cast<int>(cols_nz.size());
+    std::vector<NormalEquations::RowEntry>& nz = ne->row_nz_;
+    if (static_cast<int>(nz.size()) < n_cols) nz.resize(n_cols);
+    for (int r = 0; r < e.size(); ++r) {
+      int n_nz = 0;
+      for (int k = 0; k < n_cols; ++k) {
+        const NormalEquations::ColumnRef& C = cols_nz[k];
+        const double v = C.data[r];
+        nz[n_nz] = {C.key_index, C.col, v};
+        n_nz += v != 0.0;
+      }
+      if (n_nz == 0) continue;
       const double er = e[r];
-      const int n_nz = static_cast<int>(nz.size());
       for (int p = 0; p < n_nz; ++p) {
         const NormalEquations::RowEntry P = nz[p];
         ne->g_[ne->var_offsets_[keys[P.key_index]] + P.col] += P.value * er;

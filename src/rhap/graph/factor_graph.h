@@ -128,6 +128,13 @@ class NormalEquations {
     double value;
   };
   std::vector<RowEntry> row_nz_;
+  // A column of one factor's Jacobian with a non-zero entry (assembly scratch).
+  struct ColumnRef {
+    int key_index;
+    int col;
+    const double* data;
+  };
+  std::vector<ColumnRef> col_nz_;
 };
 
 }  // namespace rhap::graph
