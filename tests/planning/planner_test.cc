@@ -58,6 +58,24 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
   }
 }
 
+// plan() keeps its solver workspace across calls (per thread): planning again, also after a
+// problem of another shape, gives the identical result.
+TEST(Planner, RepeatedPlansAreIdentical) {
+  const io::Scene s = io::read_scene(kScenes + "hsr_table_reach.yaml");
+  const Planner<3> planner(std::make_shared<robot::MobileManipulator>(robot::hsr()), field3(s),
+                           PlannerParams::original_release());
+  const PlanRequest r{*s.start, *s.goal, {}, {}, *s.total_time_s, 20, 0.0};
+  const PlanResult a = planner.plan(r);
+  PlanRequest other = r;
+  other.num_states = 12;
+  planner.plan(other);
+  const PlanResult b = planner.plan(r);
+  EXPECT_EQ(a.solve.iterations, b.solve.iterations);
+  EXPECT_EQ(a.solve.final_cost, b.solve.final_cost);
+  EXPECT_EQ(a.check.min_clearance_m, b.check.min_clearance_m);
+  for (int k = 0; k < r.num_states; ++k) EXPECT_EQ(a.trajectory.states[k], b.trajectory.states[k]);
+}
+
 TEST(Planner, BadRequestsAreRejected) {
   const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
   const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),

@@ -220,7 +220,10 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
   graph::Values values(init.states);
   result.build_ms = sw.elapsed_ms();
   sw.restart();
-  result.solve = graph::solve_lm(g, &values, params_.lm);
+  // One workspace per thread, kept across plans: re-planning a problem of the same shape (the
+  // receding horizon, the benchmarks) reuses its Jacobian and normal-equation buffers.
+  thread_local graph::SolverWorkspace workspace;
+  result.solve = graph::solve_lm(g, &values, params_.lm, &workspace);
   result.solve_ms = sw.elapsed_ms();
   result.trajectory = init;
   result.trajectory.t0_s = r.t0_s;
