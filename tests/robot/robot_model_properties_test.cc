@@ -164,6 +164,39 @@ TEST_P(RobotModelProperties, JacobiansMatchCentralDifferences) {
   }
 }
 
+// sphere_centres_visit (the obstacle factors' lazy-Jacobian path) visits every sphere in order
+// with its centre, and the Jacobians of the spheres it selects equal sphere_centres()'s.
+TEST_P(RobotModelProperties, VisitedJacobiansEqualFullForwardKinematics) {
+  const RobotModel& m = *model_;
+  Rng rng(77);
+  struct Every3rd final : SphereVisitor {
+    std::vector<int> order;
+    std::vector<Vec3> seen;
+    bool visit(int s, const Vec3& p_m) override {
+      order.push_back(s);
+      seen.push_back(p_m);
+      return s % 3 == 1;
+    }
+  };
+  for (int trial = 0; trial < 10; ++trial) {
+    const VecX q = random_q(m, rng);
+    std::vector<Vec3> p, pv;
+    std::vector<Mat3X> J, Jv;
+    m.sphere_centres(q, &p, &J);
+    Every3rd visitor;
+    m.sphere_centres_visit(q, &pv, &Jv, &visitor);
+    ASSERT_EQ(pv.size(), p.size());
+    ASSERT_EQ(Jv.size(), p.size());
+    ASSERT_EQ(visitor.order.size(), p.size());
+    for (size_t s = 0; s < p.size(); ++s) {
+      EXPECT_EQ(visitor.order[s], static_cast<int>(s));
+      EXPECT_EQ(visitor.seen[s], p[s]);
+      EXPECT_EQ(pv[s], p[s]);
+      if (s % 3 == 1) EXPECT_EQ(Jv[s], J[s]) << "sphere " << s;
+    }
+  }
+}
+
 TEST_P(RobotModelProperties, RejectsBadConfigurations) {
   const RobotModel& m = *model_;
   std::vector<Vec3> p;

@@ -14,19 +14,46 @@ void sphere_hinges(const robot::RobotModel& robot, const distance::TimedField<D>
   const int n = static_cast<int>(spheres.size());
   thread_local std::vector<Vec3> centres;  // scratch reused across calls (no allocation)
   thread_local std::vector<robot::Mat3X> J_p_q;
-  robot.sphere_centres(q, &centres, J_h_q ? &J_p_q : nullptr);
+  thread_local std::vector<Vec<D>> grads;
+  thread_local std::vector<double> slopes;
   h->resize(n);
-  if (J_h_q) J_h_q->setZero(n, robot.dof());
   if (distances_m) distances_m->resize(n);
-  Vec<D> grad;
+  if (!J_h_q) {
+    robot.sphere_centres(q, &centres, nullptr);
+    for (int s = 0; s < n; ++s) {
+      const double d = field.distance(centres[s].template head<D>(), t_s, nullptr);
+      if (distances_m) (*distances_m)[s] = d - spheres[s].radius_m;
+      (*h)[s] = hinge(d, epsilon_m + spheres[s].radius_m);
+    }
+    return;
+  }
+  // With Jacobians: the field is asked (value and gradient) as forward kinematics reaches each
+  // sphere, and only spheres inside their hinge band get a kinematic Jacobian.
+  grads.resize(n);
+  slopes.resize(n);
+  struct Visitor final : robot::SphereVisitor {
+    const distance::TimedField<D>* field;
+    const std::vector<robot::BodySphere>* spheres;
+    double t_s, epsilon_m;
+    VecX *h, *distances_m;
+    bool visit(int s, const Vec3& p_m) override {
+      const double d = field->distance(p_m.template head<D>(), t_s, &grads[s]);
+      if (distances_m) (*distances_m)[s] = d - (*spheres)[s].radius_m;
+      (*h)[s] = hinge(d, epsilon_m + (*spheres)[s].radius_m, &slopes[s]);
+      return slopes[s] != 0.0;
+    }
+  } visitor;
+  visitor.field = &field;
+  visitor.spheres = &spheres;
+  visitor.t_s = t_s;
+  visitor.epsilon_m = epsilon_m;
+  visitor.h = h;
+  visitor.distances_m = distances_m;
+  robot.sphere_centres_visit(q, &centres, &J_p_q, &visitor);
+  J_h_q->setZero(n, robot.dof());
   for (int s = 0; s < n; ++s) {
-    const Vec<D> p = centres[s].template head<D>();
-    const double d = field.distance(p, t_s, J_h_q ? &grad : nullptr);
-    if (distances_m) (*distances_m)[s] = d - spheres[s].radius_m;
-    double dh_dd = 0.0;
-    (*h)[s] = hinge(d, epsilon_m + spheres[s].radius_m, &dh_dd);
-    if (J_h_q && dh_dd != 0.0) {
-      J_h_q->row(s) = dh_dd * grad.transpose() * J_p_q[s].template topRows<D>();
+    if (slopes[s] != 0.0) {
+      J_h_q->row(s) = slopes[s] * grads[s].transpose() * J_p_q[s].template topRows<D>();
     }
   }
 }

@@ -26,7 +26,22 @@ DhArm::DhArm(std::vector<DhRow> rows) : rows_(std::move(rows)) {
     check(std::isfinite(r.a_m) && std::isfinite(r.alpha_rad) && std::isfinite(r.d_m) &&
               std::isfinite(r.theta_bias_rad),
           "DhArm", "row " + std::to_string(i) + " has a non-finite entry");
+    cos_alpha_.push_back(std::cos(r.alpha_rad));
+    sin_alpha_.push_back(std::sin(r.alpha_rad));
   }
+}
+
+Pose3 DhArm::transform(size_t i, double theta_rad) const {
+  const DhRow& row = rows_[i];
+  const double th = theta_rad + row.theta_bias_rad;
+  const double ct = std::cos(th), st = std::sin(th);
+  const double ca = cos_alpha_[i], sa = sin_alpha_[i];
+  Pose3 T = Pose3::Identity();
+  T.linear() << ct, -st * ca, st * sa,  //
+      st, ct * ca, -ct * sa,            //
+      0.0, sa, ca;
+  T.translation() << row.a_m * ct, row.a_m * st, row.d_m;
+  return T;
 }
 
 void DhArm::link_poses(const VecX& theta, const Pose3& base, std::vector<Pose3>* frames) const {
@@ -34,7 +49,7 @@ void DhArm::link_poses(const VecX& theta, const Pose3& base, std::vector<Pose3>*
   frames->resize(rows_.size());
   Pose3 F = base;
   for (size_t i = 0; i < rows_.size(); ++i) {
-    F = F * dh_transform(rows_[i], theta[i]);
+    F = F * transform(i, theta[i]);
     (*frames)[i] = F;
   }
 }

@@ -38,7 +38,12 @@ class DhArm {
                       Eigen::Ref<Mat3X> J_p_theta) const;
 
  private:
+  // T_i(θ) of row i with the constant cos α_i, sin α_i computed once (the same values as
+  // dh_transform()).
+  Pose3 transform(size_t i, double theta_rad) const;
+
   std::vector<DhRow> rows_;
+  std::vector<double> cos_alpha_, sin_alpha_;
 };
 
 }  // namespace rhap::robot

@@ -57,6 +57,18 @@ std::vector<Pose3> MobileManipulator::link_poses(const VecX& q) const {
 
 void MobileManipulator::sphere_centres(const VecX& q, std::vector<Vec3>* centres,
                                        std::vector<Mat3X>* J_p_q) const {
+  centres_impl(q, centres, J_p_q, [](int, const Vec3&) { return true; });
+}
+
+void MobileManipulator::sphere_centres_visit(const VecX& q, std::vector<Vec3>* centres,
+                                             std::vector<Mat3X>* J_p_q,
+                                             SphereVisitor* visitor) const {
+  centres_impl(q, centres, J_p_q, [visitor](int s, const Vec3& p) { return visitor->visit(s, p); });
+}
+
+template <typename Want>
+void MobileManipulator::centres_impl(const VecX& q, std::vector<Vec3>* centres,
+                                     std::vector<Mat3X>* J_p_q, Want&& want) const {
   check_configuration(q, dof_, params_.name);
   Pose3 arm_base;
   // Scratch reused across calls (this runs for every obstacle factor in every LM iteration).
@@ -70,7 +82,7 @@ void MobileManipulator::sphere_centres(const VecX& q, std::vector<Vec3>* centres
     const BodySphere& b = spheres[s];
     const Vec3 p = all[b.link] * b.centre_m;
     (*centres)[s] = p;
-    if (!J_p_q) continue;
+    if (!want(static_cast<int>(s), p) || !J_p_q) continue;
     Mat3X& J = (*J_p_q)[s];
     J.setZero(3, dof_);
     J(0, 0) = 1.0;

@@ -35,6 +35,9 @@ class MobileManipulator final : public RobotModel {
   std::vector<std::string> joint_names() const override { return params_.joint_names; }
   void sphere_centres(const VecX& q, std::vector<Vec3>* centres,
                       std::vector<Mat3X>* J_p_q = nullptr) const override;
+  // Jacobians only of the spheres the visitor selects (one forward-kinematics pass).
+  void sphere_centres_visit(const VecX& q, std::vector<Vec3>* centres, std::vector<Mat3X>* J_p_q,
+                            SphereVisitor* visitor) const override;
 
   const MobileManipulatorParams& params() const { return params_; }
   int num_links() const { return 2 + arm_.dof(); }
@@ -43,6 +46,10 @@ class MobileManipulator final : public RobotModel {
 
  private:
   void frames(const VecX& q, Pose3* arm_base, std::vector<Pose3>* all) const;
+  // Centres, and the Jacobian of each sphere for which want(s, p_s) is true.
+  template <typename Want>
+  void centres_impl(const VecX& q, std::vector<Vec3>* centres, std::vector<Mat3X>* J_p_q,
+                    Want&& want) const;
 
   MobileManipulatorParams params_;
   DhArm arm_;

@@ -27,6 +27,14 @@ struct JointLimits {
   VecX velocity_max;  // |q̇| bounds (+inf where unbounded)
 };
 
+// Asked about each sphere centre p_s during forward kinematics (RobotModel::sphere_centres_visit):
+// returns whether that sphere's Jacobian is wanted (e.g. only spheres inside a hinge band).
+class SphereVisitor {
+ public:
+  virtual ~SphereVisitor() = default;
+  virtual bool visit(int sphere, const Vec3& p_m) = 0;
+};
+
 class RobotModel {
  public:
   virtual ~RobotModel() = default;
@@ -45,6 +53,16 @@ class RobotModel {
   // (*J_p_q)[s] = ∂p_s/∂q (3 × dof). Throws rhap::Error when q has the wrong size or is not finite.
   virtual void sphere_centres(const VecX& q, std::vector<Vec3>* centres,
                               std::vector<Mat3X>* J_p_q = nullptr) const = 0;
+
+  // Centres as sphere_centres(), each passed to visitor->visit(s, p_s) in sphere order; only when
+  // that returns true is (*J_p_q)[s] = ∂p_s/∂q computed (J_p_q is resized to spheres().size();
+  // entries of unselected spheres are unspecified). The same centres and Jacobians as
+  // sphere_centres(). This default computes every Jacobian; models override it to skip them.
+  virtual void sphere_centres_visit(const VecX& q, std::vector<Vec3>* centres,
+                                    std::vector<Mat3X>* J_p_q, SphereVisitor* visitor) const {
+    sphere_centres(q, centres, J_p_q);
+    for (size_t s = 0; s < centres->size(); ++s) visitor->visit(static_cast<int>(s), (*centres)[s]);
+  }
 };
 
 }  // namespace rhap::robot
