@@ -95,8 +95,9 @@ void ObstacleFactor<D>::evaluate(const std::vector<const VecX*>& x, VecX* e,
   }
   evaluate_q(q, e, &J_e_q);
   MatX& Jx = (*J)[0];
-  Jx.setZero(dim(), 2 * dof);
+  Jx.resize(dim(), 2 * dof);
   Jx.leftCols(dof) = J_e_q;
+  Jx.rightCols(dof).setZero();
 }
 
 template class ObstacleFactor<2>;
