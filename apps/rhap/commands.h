@@ -23,5 +23,6 @@ Command add_plan(CLI::App& root);
 Command add_predict(CLI::App& root);
 Command add_dataset(CLI::App& root);
 Command add_goals(CLI::App& root);
+Command add_sim(CLI::App& root);
 
 }  // namespace rhap::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       rhap::cli::add_bench_predict(root), rhap::cli::add_demo(root),    rhap::cli::add_edt(root),
       rhap::cli::add_field(root),         rhap::cli::add_plan(root),    bench,
       rhap::cli::add_predict(root),       rhap::cli::add_dataset(root), rhap::cli::add_goals(root),
+      rhap::cli::add_sim(root),
   };
   try {
     root.parse(argc, argv);

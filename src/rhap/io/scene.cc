@@ -7,12 +7,16 @@
 #include "rhap/core/error.h"
 #include "rhap/grid/occupancy.h"
 #include "rhap/io/ros_map.h"
+#include "rhap/io/scene_yaml.h"
 #include "rhap/io/yaml_util.h"
 
 namespace rhap::io {
 
 Scene read_scene(const std::string& path) {
-  const YAML::Node root = YamlReader::load_file(path);
+  return read_scene_node(YamlReader::load_file(path), path);
+}
+
+Scene read_scene_node(const YAML::Node& root, const std::string& path) {
   const YamlReader r(path, "");
   r.check_keys(root,
                {"name", "dimensions", "size", "voxel_size_m", "origin_m", "boxes", "cylinders",

@@ -32,6 +32,7 @@ void WalkerParams::validate() const {
   non_negative(obstacle_repulsion_mps2, "obstacle_repulsion_mps2");
   positive(obstacle_range_m, "obstacle_range_m");
   non_negative(robot_repulsion_mps2, "robot_repulsion_mps2");
+  non_negative(robot_sidestep_mps2, "robot_sidestep_mps2");
   positive(robot_range_m, "robot_range_m");
   non_negative(robot_react_distance_m, "robot_react_distance_m");
   check(std::isfinite(max_speed_factor) && max_speed_factor >= 1.0, where,
@@ -143,12 +144,29 @@ void WalkerWorld::substep(double h, const std::vector<Disc>& robot) {
     const double d_o = field_.distance(s.position_m, &grad);
     if (std::isfinite(d_o) && d_o < P.radius_m + 5 * P.obstacle_range_m)
       a += P.obstacle_repulsion_mps2 * std::exp((P.radius_m - d_o) / P.obstacle_range_m) * grad;
+    // The robot, only at close range: pushed away from its nearest part, and, when it is ahead,
+    // sideways around it (to the side the walker is already on; the right when head-on).
+    double nearest = INFINITY;
+    Vec2 away = Vec2::Zero();
     for (const Disc& r : robot) {
       const Vec2 diff = s.position_m - r.centre_m;
       const double d = diff.norm() - r.radius_m;  // to the disc's edge
       if (d > P.robot_react_distance_m || diff.norm() < 1e-9) continue;
-      a += P.robot_repulsion_mps2 * std::exp((P.radius_m - d) / P.robot_range_m) * diff /
-           diff.norm();
+      const double w = std::exp((P.radius_m - d) / P.robot_range_m);
+      a += P.robot_repulsion_mps2 * w * diff / diff.norm();
+      if (d < nearest) {
+        nearest = d;
+        away = diff / diff.norm();
+      }
+    }
+    if (std::isfinite(nearest) && v_des.norm() > 1e-6) {
+      const Vec2 ahead = v_des.normalized();
+      if (away.dot(ahead) < 0.0) {  // the robot is in front
+        const Vec2 right(ahead.y(), -ahead.x());
+        const double side = away.dot(right) < -0.05 ? -1.0 : 1.0;
+        const double w = std::exp((P.radius_m - nearest) / P.robot_range_m);
+        a += P.robot_sidestep_mps2 * w * (-away.dot(ahead)) * side * right;
+      }
     }
     accel[i] = a;
   }

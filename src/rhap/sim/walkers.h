@@ -1,14 +1,16 @@
 #pragma once
 // Simulated people who walk goal to goal around obstacles: a social-force-like rule per walker,
 //   a = (v_des − v)/τ + Σ_j A_p·e^{(r_i + r_j − d_ij)/B_p}·n_ij + A_o·e^{(r_i − d_o)/B_o}·∇d_o
-//       + [d_r < react] A_r·e^{(r_i + r_r − d_r)/B_r}·n_r,
+//       + [d_r < react] (A_r·n_r + A_s·(−n_r·ê)·s·ê⊥)·e^{(r_i − d_r)/B_r},
 //   v_des = s·dir_nav(p),  s = s_pref·max(min_fraction, min(1, D_goal/slow_radius)),
 // with dir_nav from the goal's geodesic NavigationField, ‖v‖ ≤ max_speed_factor·s_pref, explicit
 // Euler substeps. A walker reaching its goal (geodesic distance < arrival_radius_m, or held up for
 // 2 s within slow_radius_m of it) pauses for a uniform random time, then walks to the next goal of
 // its route (or a random other goal, preferring goals no one else is at or heading for). The
-// robot is avoided only within robot_react_distance_m: people give way at close range, they are
-// not scripted to dodge.
+// robot is avoided only within robot_react_distance_m (d_r: distance to the nearest robot disc's
+// edge, n_r away from it, ê the walking direction, ê⊥ its right, s = +1 unless the walker is
+// already left of the robot): people give way at close range and step around a robot in their
+// way; they are not scripted to dodge.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -36,10 +38,13 @@ struct WalkerParams {
   double obstacle_range_m = 0.12;        // B_o
   double robot_repulsion_mps2 = 4.0;     // A_r
   double robot_range_m = 0.25;           // B_r
-  double robot_react_distance_m = 1.2;   // the robot is ignored farther than this
-  double max_speed_factor = 1.3;         // ‖v‖ ≤ this·s_pref
-  double max_substep_s = 0.05;           // Euler substep
-  NavigationParams navigation;           // walkable clearance, lookahead
+  double robot_sidestep_mps2 = 3.0;      // A_s: sideways push around a robot ahead
+  // The robot is ignored farther than this from its edge: with the person radius 0.3 m, a person
+  // reacts once about 0.8 m from the robot, the predictor's own ε_r (paper).
+  double robot_react_distance_m = 0.5;
+  double max_speed_factor = 1.3;  // ‖v‖ ≤ this·s_pref
+  double max_substep_s = 0.05;    // Euler substep
+  NavigationParams navigation;    // walkable clearance, lookahead
   // Throws rhap::Error naming the field.
   void validate() const;
 };

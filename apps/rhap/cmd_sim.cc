@@ -1,0 +1,193 @@
+// rhap sim --scenario NAME|FILE | --all  [--method none|cvm|rhap|all] [--seeds N] [--json]
+//          [--html OUT.html]
+// The paper's experiments in simulation: a method × metric table per scenario over seeds.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "replay_html.h"
+#include "rhap/core/error.h"
+#include "rhap/core/timer.h"
+#include "rhap/io/scenario.h"
+#include "rhap/sim/episode.h"
+
+namespace rhap::cli {
+namespace {
+
+const std::vector<std::string> kScenarios = {"change_of_places", "change_of_places_obstacle",
+                                             "multi_goal", "narrow_passage", "half_wall"};
+
+struct SimOptions {
+  std::vector<std::string> scenarios;
+  bool all = false;
+  std::string method = "all";
+  int seeds = 5;
+  int first_seed = 0;
+  bool json = false;
+  std::string html;
+  std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
+};
+
+std::string resolve(const std::string& name, const std::string& dir) {
+  if (std::filesystem::exists(name)) return name;
+  const std::string p = dir + "/" + name + ".yaml";
+  if (std::filesystem::exists(p)) return p;
+  std::string known;
+  for (const auto& s : kScenarios) known += " " + s;
+  throw Error("--scenario: '" + name + "' is neither a file nor a scenario in " + dir +
+              " (known:" + known + ")");
+}
+
+struct Summary {
+  std::string scenario, method;
+  int runs = 0, runs_with_collision = 0, collisions = 0, goal_reached = 0;
+  std::vector<double> time_to_goal, person_clearance, obstacle_clearance, path, cycle_med,
+      cycle_p99;
+  int replans = 0, recoveries = 0, stops = 0, budget_misses = 0;
+};
+
+double med(std::vector<double> v) { return v.empty() ? NAN : median(v); }
+double minimum(const std::vector<double>& v) {
+  return v.empty() ? NAN : *std::min_element(v.begin(), v.end());
+}
+
+nlohmann::json row_json(const Summary& s) {
+  return {{"scenario", s.scenario},
+          {"method", s.method},
+          {"runs", s.runs},
+          {"collisions", s.collisions},
+          {"runs_with_collision", s.runs_with_collision},
+          {"goal_reached", s.goal_reached},
+          {"goal_reached_fraction", s.runs ? static_cast<double>(s.goal_reached) / s.runs : 0.0},
+          {"time_to_goal_median_s", med(s.time_to_goal)},
+          {"min_person_clearance_m", minimum(s.person_clearance)},
+          {"median_min_person_clearance_m", med(s.person_clearance)},
+          {"min_obstacle_clearance_m", minimum(s.obstacle_clearance)},
+          {"path_length_median_m", med(s.path)},
+          {"replans", s.replans},
+          {"recoveries", s.recoveries},
+          {"stops", s.stops},
+          {"budget_misses", s.budget_misses},
+          {"cycle_median_ms", med(s.cycle_med)},
+          {"cycle_p99_ms", minimum(s.cycle_p99) == minimum(s.cycle_p99)
+                               ? *std::max_element(s.cycle_p99.begin(), s.cycle_p99.end())
+                               : NAN}};
+}
+
+int run_sim(const SimOptions& o) {
+  std::vector<std::string> names = o.scenarios;
+  if (o.all) names = kScenarios;
+  check(!names.empty(), "rhap sim", "pass --scenario NAME|FILE (repeatable) or --all");
+  check(o.seeds >= 1, "--seeds", "must be >= 1");
+  std::vector<pipeline::PredictionMode> modes;
+  if (o.method == "all") {
+    modes = {pipeline::PredictionMode::kNone, pipeline::PredictionMode::kCvm,
+             pipeline::PredictionMode::kRhap};
+  } else {
+    modes = {pipeline::parse_prediction_mode(o.method)};
+  }
+  std::vector<io::Scenario> scenarios;
+  for (const auto& n : names) scenarios.push_back(io::read_scenario(resolve(n, o.scenario_dir)));
+  std::vector<Summary> rows;
+  std::vector<sim::EpisodeResult> recorded;
+  const int total = static_cast<int>(scenarios.size() * modes.size()) * o.seeds;
+  int done = 0;
+  Stopwatch clock;
+  for (const io::Scenario& sc : scenarios) {
+    for (pipeline::PredictionMode mode : modes) {
+      Summary s;
+      s.scenario = sc.name;
+      s.method = pipeline::to_string(mode);
+      for (int k = 0; k < o.seeds; ++k) {
+        const uint64_t seed = static_cast<uint64_t>(o.first_seed + k);
+        sim::EpisodeParams ep;
+        ep.record = !o.html.empty() && k == 0;
+        sim::EpisodeResult r = sim::run_episode(sc, mode, seed, ep);
+        const sim::EpisodeMetrics& m = r.metrics;
+        ++s.runs;
+        s.collisions += m.collisions;
+        s.runs_with_collision += m.collisions > 0;
+        s.goal_reached += m.goal_reached;
+        if (m.goal_reached) s.time_to_goal.push_back(m.time_to_goal_s);
+        if (std::isfinite(m.min_person_clearance_m))
+          s.person_clearance.push_back(m.min_person_clearance_m);
+        s.obstacle_clearance.push_back(m.min_obstacle_clearance_m);
+        s.path.push_back(m.path_length_m);
+        s.cycle_med.push_back(m.cycle_median_ms);
+        s.cycle_p99.push_back(m.cycle_p99_ms);
+        s.replans += m.replans;
+        s.recoveries += m.recoveries;
+        s.stops += m.stops;
+        s.budget_misses += m.budget_misses;
+        ++done;
+        std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << sc.name << ", "
+                  << s.method << ", seed " << seed << ": "
+                  << (m.collisions ? "COLLISION" : "no collision") << ", "
+                  << (m.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
+        if (ep.record) recorded.push_back(std::move(r));
+      }
+      rows.push_back(s);
+    }
+  }
+  std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
+  if (o.json) {
+    nlohmann::json j;
+    j["seeds"] = o.seeds;
+    for (const auto& s : rows) j["rows"].push_back(row_json(s));
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::string current;
+    for (const auto& s : rows) {
+      if (s.scenario != current) {
+        current = s.scenario;
+        std::printf("\n%s (%d seeds)\n", current.c_str(), o.seeds);
+        std::printf(
+            "  method  collisions (runs)  goal   t_goal s  min clear person m (median)  "
+            "min clear obst m  path m  replans  recov  stops  cycle ms med / p99\n");
+      }
+      const nlohmann::json r = row_json(s);
+      std::printf(
+          "  %-6s  %4d (%2d/%2d)        %3.0f%%  %7.1f   %7.2f (%5.2f)               "
+          "%6.2f        %6.2f  %7d  %5d  %5d  %6.2f / %6.2f\n",
+          s.method.c_str(), s.collisions, s.runs_with_collision, s.runs,
+          100.0 * r["goal_reached_fraction"].get<double>(),
+          r["time_to_goal_median_s"].get<double>(), r["min_person_clearance_m"].get<double>(),
+          r["median_min_person_clearance_m"].get<double>(),
+          r["min_obstacle_clearance_m"].get<double>(), r["path_length_median_m"].get<double>(),
+          s.replans, s.recoveries, s.stops, r["cycle_median_ms"].get<double>(),
+          r["cycle_p99_ms"].get<double>());
+    }
+  }
+  if (!o.html.empty()) {
+    nlohmann::json summary = nlohmann::json::array();
+    for (const auto& s : rows) summary.push_back(row_json(s));
+    write_replay_html(o.html, scenarios, recorded, summary);
+    std::cerr << "rhap sim: wrote " << o.html << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_sim(CLI::App& root) {
+  auto o = std::make_shared<SimOptions>();
+  CLI::App* app = root.add_subcommand(
+      "sim", "The paper's five experiments in simulation: none / cvm / rhap prediction");
+  app->add_option("--scenario", o->scenarios,
+                  "scenario name (change_of_places, change_of_places_obstacle, multi_goal, "
+                  "narrow_passage, half_wall) or YAML file; repeatable");
+  app->add_flag("--all", o->all, "run all five scenarios");
+  app->add_option("--method", o->method, "none, cvm, rhap or all")->default_val("all");
+  app->add_option("--seeds", o->seeds, "runs per scenario and method")->default_val(5);
+  app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
+  app->add_option("--scenarios-dir", o->scenario_dir, "where scenario names are looked up")
+      ->capture_default_str();
+  app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");
+  app->add_option("--html", o->html, "write a self-contained replay of seed 0 of each run");
+  return {app, [o] { return run_sim(*o); }};
+}
+
+}  // namespace rhap::cli

@@ -1,0 +1,126 @@
+#include "replay_html.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "replay_template.h"
+#include "rhap/core/error.h"
+#include "rhap/distance/edt.h"
+#include "rhap/grid/collapse.h"
+
+namespace rhap::cli {
+namespace {
+
+double r3(double v) { return std::isfinite(v) ? std::round(v * 1000.0) / 1000.0 : 0.0; }
+nlohmann::json xy(const Vec2& p) {
+  if (!p.allFinite()) return nullptr;
+  return nlohmann::json::array({r3(p.x()), r3(p.y())});
+}
+
+// The scenario's floor field at 0.1 m (every other 5 cm cell), for the heatmap.
+nlohmann::json floor_map(const io::Scenario& sc) {
+  const grid::Grid<float, 2> sdf =
+      distance::signed_distance(grid::collapse_height_band(io::rasterise3(sc.scene)));
+  const auto& g = sdf.geometry();
+  const int step = 2;
+  const int64_t nx = (g.size.x() + step - 1) / step, ny = (g.size.y() + step - 1) / step;
+  nlohmann::json m;
+  m["x0"] = g.origin_m.x();
+  m["y0"] = g.origin_m.y();
+  m["cell"] = g.voxel_size_m.x() * step;
+  m["nx"] = nx;
+  m["ny"] = ny;
+  std::vector<double> v;
+  for (int64_t y = 0; y < ny; ++y)
+    for (int64_t x = 0; x < nx; ++x) {
+      const float d = sdf.at(Vec2i(x * step, y * step));
+      v.push_back(std::isfinite(d) ? std::round(d * 100.0) / 100.0 : 9.99);
+    }
+  m["sdf"] = v;
+  return m;
+}
+
+}  // namespace
+
+nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
+                           const std::vector<sim::EpisodeResult>& runs,
+                           const nlohmann::json& summary) {
+  nlohmann::json j;
+  j["person_radius"] = 0.3;
+  j["composite_dt"] = 0.5;
+  j["frame_period"] = 0.2;
+  j["summary"] = summary;
+  for (const auto& sc : scenarios) j["maps"][sc.name] = floor_map(sc);
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : runs) {
+    nlohmann::json run;
+    run["scenario"] = r.scenario;
+    run["method"] = r.method;
+    run["seed"] = r.seed;
+    const auto& m = r.metrics;
+    run["metrics"] = {{"collisions", m.collisions},
+                      {"person_collisions", m.person_collisions},
+                      {"obstacle_collisions", m.obstacle_collisions},
+                      {"goal_reached", m.goal_reached},
+                      {"time_to_goal_s", std::isfinite(m.time_to_goal_s) ? m.time_to_goal_s : -1},
+                      {"min_person_clearance_m", r3(m.min_person_clearance_m)},
+                      {"min_obstacle_clearance_m", r3(m.min_obstacle_clearance_m)},
+                      {"path_length_m", r3(m.path_length_m)},
+                      {"replans", m.replans},
+                      {"recoveries", m.recoveries},
+                      {"stops", m.stops},
+                      {"cycle_median_ms", r3(m.cycle_median_ms)},
+                      {"cycle_p99_ms", r3(m.cycle_p99_ms)}};
+    nlohmann::json frames = nlohmann::json::array();
+    for (const auto& f : r.frames) {
+      nlohmann::json fj;
+      fj["t"] = r3(f.t_s);
+      nlohmann::json spheres = nlohmann::json::array();
+      for (const Vec3& s : f.spheres) spheres.push_back({r3(s.x()), r3(s.y()), r3(s.z())});
+      fj["spheres"] = spheres;
+      nlohmann::json people = nlohmann::json::array();
+      for (const Vec2& p : f.people) people.push_back(xy(p));
+      fj["people"] = people;
+      fj["pred_t0"] = r3(f.predictions_t0_s);
+      fj["pred_dt"] = f.predictions_dt_s;
+      nlohmann::json preds = nlohmann::json::array();
+      for (const auto& pr : f.predictions) {
+        nlohmann::json line = nlohmann::json::array();
+        for (const Vec2& p : pr) line.push_back(xy(p));
+        preds.push_back(line);
+      }
+      fj["predictions"] = preds;
+      nlohmann::json goals = nlohmann::json::array();
+      for (const Vec2& g : f.chosen_goals) goals.push_back(xy(g));
+      fj["goals"] = goals;
+      nlohmann::json plan = nlohmann::json::array();
+      for (const Vec2& p : f.plan) plan.push_back(xy(p));
+      fj["plan"] = plan;
+      fj["collision"] = f.collision;
+      fj["action"] = f.action;
+      frames.push_back(std::move(fj));
+    }
+    run["frames"] = std::move(frames);
+    j["runs"].push_back(std::move(run));
+  }
+  return j;
+}
+
+void write_replay_html(const std::string& path, const std::vector<io::Scenario>& scenarios,
+                       const std::vector<sim::EpisodeResult>& runs, const nlohmann::json& summary) {
+  std::string html = kReplayTemplate;
+  const std::string marker = "/*RHAP_REPLAY_DATA*/null";
+  const size_t at = html.find(marker);
+  check(at != std::string::npos, "write_replay_html", "the viewer template has no data marker");
+  std::string data = replay_json(scenarios, runs, summary).dump();
+  // Keep the JSON from closing the <script> element.
+  for (size_t p = data.find("</"); p != std::string::npos; p = data.find("</", p + 2))
+    data.replace(p, 2, "<\\/");
+  html.replace(at, marker.size(), data);
+  std::ofstream out(path);
+  check(out.good(), path, "cannot open for writing");
+  out << html;
+  check(out.good(), path, "write failed");
+}
+
+}  // namespace rhap::cli

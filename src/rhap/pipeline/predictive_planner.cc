@@ -1,0 +1,136 @@
+#include "rhap/pipeline/predictive_planner.h"
+
+#include <cmath>
+
+#include "rhap/core/error.h"
+#include "rhap/core/timer.h"
+
+namespace rhap::pipeline {
+
+const char* to_string(PredictionMode m) {
+  switch (m) {
+    case PredictionMode::kNone:
+      return "none";
+    case PredictionMode::kCvm:
+      return "cvm";
+    case PredictionMode::kRhap:
+      return "rhap";
+  }
+  return "unknown";
+}
+
+PredictionMode parse_prediction_mode(const std::string& name) {
+  if (name == "none") return PredictionMode::kNone;
+  if (name == "cvm") return PredictionMode::kCvm;
+  if (name == "rhap") return PredictionMode::kRhap;
+  throw Error("prediction mode '" + name + "' is unknown; use none, cvm or rhap");
+}
+
+void PipelineParams::validate() const {
+  const std::string where = "PipelineParams";
+  composite.validate();
+  predictor.validate();
+  tracks.validate(where + ".tracks");
+  planner.validate();
+  check(std::isfinite(observation_dt_s) && observation_dt_s > 0, where,
+        "observation_dt_s must be > 0");
+  check(observation_steps >= 1, where, "observation_steps must be >= 1");
+  check(std::isfinite(forget_after_s) && forget_after_s > 0, where, "forget_after_s must be > 0");
+}
+
+PredictivePlanner::PredictivePlanner(std::shared_ptr<const robot::RobotModel> robot,
+                                     std::shared_ptr<const distance::DistanceField3> static_field,
+                                     std::shared_ptr<const distance::DistanceField2> floor_field,
+                                     std::vector<Vec2> person_goals, PipelineParams params)
+    : robot_(robot),
+      floor_(std::move(floor_field)),
+      person_goals_(std::move(person_goals)),
+      params_(std::move(params)),
+      field_(std::make_shared<distance::LazyCompositeField>(std::move(static_field),
+                                                            params_.composite)),
+      planner_(robot, field_, params_.planner),
+      predictor_(params_.predictor) {
+  params_.validate();
+  check(robot_ != nullptr, "PredictivePlanner", "robot is required");
+}
+
+void PredictivePlanner::observe(const std::vector<PersonObservation>& observations) {
+  for (const PersonObservation& o : observations) {
+    auto it = tracks_.find(o.id);
+    if (it == tracks_.end())
+      it = tracks_.emplace(o.id, prediction::TrackHistory(params_.tracks, o.id)).first;
+    it->second.add(o.t_s, o.position_m);
+  }
+}
+
+distance::Predictions PredictivePlanner::predict(double t_s, const VecX& q, std::vector<int>* ids,
+                                                 std::vector<int>* goals) const {
+  const distance::CompositeParams& cp = params_.composite;
+  distance::Predictions out;
+  out.t0_s = t_s;
+  for (const auto& [id, track] : tracks_) {
+    (void)id;
+    if (track.empty()) continue;
+    const prediction::TrackSample& last = track.latest();
+    distance::PersonPrediction p;
+    int goal = -1;
+    if (params_.mode == PredictionMode::kNone) {
+      p.positions_m = {last.p_m};
+    } else if (params_.mode == PredictionMode::kCvm) {
+      const prediction::VelocityEstimate v = track.velocity();
+      for (int k = 0; k < cp.num_steps; ++k)
+        p.positions_m.push_back(last.p_m + v.velocity_mps * (t_s - last.t_s + k * cp.dt_s));
+    } else {
+      prediction::PredictionScene scene;
+      scene.dt_s = params_.observation_dt_s;
+      scene.t_now_s = last.t_s;
+      const prediction::ResampledTrack r =
+          track.resample_available(last.t_s, scene.dt_s, params_.observation_steps);
+      prediction::ObservedTrack observed;
+      observed.id = track.id();
+      observed.positions_m = r.ok() ? r.positions_m : std::vector<Vec2>{last.p_m};
+      scene.people = {observed};
+      scene.goals_m = person_goals_;
+      scene.obstacles = floor_;
+      const double horizon_s = (t_s - last.t_s) + (cp.num_steps - 1) * cp.dt_s;
+      // The robot factor sees the robot where it is now (the paper's x_r): a prediction that let
+      // the person dodge the robot's *planned* path would let the planner count on them yielding.
+      scene.robot_positions_m = {q.head<2>()};
+      const prediction::PersonPrediction pp = predictor_.predict_person(scene, 0, horizon_s);
+      for (int k = 0; k < cp.num_steps; ++k)
+        p.positions_m.push_back(pp.position_at(t_s + k * cp.dt_s));
+      goal = pp.goal_index;
+    }
+    out.people.push_back(std::move(p));
+    ids->push_back(track.id());
+    goals->push_back(goal);
+  }
+  return out;
+}
+
+CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
+  Stopwatch total;
+  CycleReport report;
+  // Forget people not seen for a while.
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    if (it->second.empty() || t_s - it->second.latest().t_s > params_.forget_after_s) {
+      it = tracks_.erase(it);
+    } else {
+      it->second.prune(t_s);
+      ++it;
+    }
+  }
+  Stopwatch sw;
+  report.predictions = predict(t_s, q, &report.person_ids, &report.chosen_goals);
+  report.predict_ms = sw.elapsed_ms();
+  sw = Stopwatch();
+  field_->update(report.predictions);
+  report.composite_ms = sw.elapsed_ms();
+  sw = Stopwatch();
+  report.plan = planner_.cycle(t_s, q, v);
+  report.plan_ms = sw.elapsed_ms();
+  report.total_ms = total.elapsed_ms();
+  return report;
+}
+
+}  // namespace rhap::pipeline

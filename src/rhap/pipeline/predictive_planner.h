@@ -1,0 +1,90 @@
+#pragma once
+// The integrated framework's cycle (paper Fig. flowchart; DESIGN.md `pipeline`): person
+// observations → tracks → predictions (none | CVM | the paper's GP predictor) → predicted
+// composite fields d(p, t) = min(static SDF, person cylinders at their predicted positions at t) →
+// the receding-horizon planner. Knows nothing of simulation: the simulator, or a robot driver,
+// feeds observations and the robot state and executes the trajectory it is handed.
+//   none: each person composited at the last observed position, held for the whole horizon;
+//   cvm:  p(t_now + k·dt) = p_last + v·(t_now − t_last + k·dt), v from the track's velocity fit;
+//   rhap: the GP predictor (intention + GPMP2 on the 2-D floor field, the robot's current
+//         position in its robot factor, as in the paper), read at t_now + k·dt.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rhap/distance/composite.h"
+#include "rhap/distance/grid_field.h"
+#include "rhap/planning/receding_horizon.h"
+#include "rhap/prediction/gp_predictor.h"
+#include "rhap/prediction/tracks.h"
+
+namespace rhap::pipeline {
+
+enum class PredictionMode { kNone, kCvm, kRhap };
+const char* to_string(PredictionMode m);
+// "none" | "cvm" | "rhap" (rhap::Error otherwise).
+PredictionMode parse_prediction_mode(const std::string& name);
+
+struct PipelineParams {
+  PredictionMode mode = PredictionMode::kRhap;
+  distance::CompositeParams composite;  // 20 fields, 0.5 s apart, person cylinder r 0.3, h 2.0
+  prediction::GpPredictorParams predictor = prediction::GpPredictorParams::paper_oxford_ihm();
+  prediction::TrackParams tracks;
+  double observation_dt_s = 0.4;  // the predictor's observation spacing
+  int observation_steps = 8;      // ... and length (3.2 s)
+  double forget_after_s = 2.0;    // a person not seen for this long is dropped (release: 2 s)
+  planning::RecedingHorizonParams planner;
+  void validate() const;
+};
+
+struct PersonObservation {
+  int id = 0;
+  double t_s = 0.0;
+  Vec2 position_m = Vec2::Zero();
+};
+
+struct CycleReport {
+  planning::CycleResult plan;
+  distance::Predictions predictions;  // what the fields were composited from
+  std::vector<int> person_ids;        // id of each predictions.people[j]
+  std::vector<int> chosen_goals;      // rhap: MAP goal index per person (−1 none)
+  double predict_ms = 0.0, composite_ms = 0.0, plan_ms = 0.0, total_ms = 0.0;
+};
+
+class PredictivePlanner {
+ public:
+  // static_field: the 3-D static SDF; floor_field: the 2-D field the predictor sees; person_goals:
+  // the goal set of the intention recogniser (may be empty).
+  PredictivePlanner(std::shared_ptr<const robot::RobotModel> robot,
+                    std::shared_ptr<const distance::DistanceField3> static_field,
+                    std::shared_ptr<const distance::DistanceField2> floor_field,
+                    std::vector<Vec2> person_goals, PipelineParams params = {});
+  void set_goal(const VecX& goal_q) { planner_.set_goal(goal_q); }
+  void set_base_path_guess(planning::RecedingHorizonPlanner::BasePathGuess guess) {
+    planner_.set_base_path_guess(std::move(guess));
+  }
+  // Person detections (any order of ids; per id increasing times, see TrackHistory).
+  void observe(const std::vector<PersonObservation>& observations);
+  // One cycle at t_s with the robot's configuration and velocity (planner coordinates).
+  CycleReport cycle(double t_s, const VecX& q, const VecX& v);
+  const planning::RecedingHorizonPlanner& planner() const { return planner_; }
+  const distance::LazyCompositeField& field() const { return *field_; }
+  std::shared_ptr<const distance::LazyCompositeField> field_ptr() const { return field_; }
+  const PipelineParams& params() const { return params_; }
+
+ private:
+  distance::Predictions predict(double t_s, const VecX& q, std::vector<int>* ids,
+                                std::vector<int>* goals) const;
+
+  std::shared_ptr<const robot::RobotModel> robot_;
+  std::shared_ptr<const distance::DistanceField2> floor_;
+  std::vector<Vec2> person_goals_;
+  PipelineParams params_;
+  std::shared_ptr<distance::LazyCompositeField> field_;
+  planning::RecedingHorizonPlanner planner_;
+  prediction::GpPredictor predictor_;
+  std::map<int, prediction::TrackHistory> tracks_;
+};
+
+}  // namespace rhap::pipeline

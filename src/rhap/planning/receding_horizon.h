@@ -1,0 +1,111 @@
+#pragma once
+// RHAP-GPMP2's receding-horizon policy (paper Sec. RHAP-GPMP2; the released PlanningServer,
+// reference §1.4). At each check tick, with the current state x(t) and the live (timed) fields:
+//   1. goal reached (|Δx|, |Δy| ≤ 0.05 m, |Δθ| ≤ 0.1 rad, joints ≤ 0.02) → done;
+//   2. keep the current trajectory while it is collision-free from t on (dense check) and its
+//      remaining obstacle cost e_now stays in (½·e_plan, e_plan] (+ a small absolute tolerance),
+//      e_plan being the same states' cost when it was optimised;
+//   3. otherwise re-optimise from x(t), warm-started by the previous solution shifted in time,
+//      with the time to goal re-estimated; a result that is not collision-free counts as a failed
+//      attempt, and after more than max_failed_attempts in a row the next attempt starts from a
+//      straight line (a recovery), or from a base path guess when one is given (an extension:
+//      the release restarts from a straight line only);
+//   4. with no collision-free trajectory to follow, stop: hold the current configuration.
+// The trajectory it hands out has always passed the dense collision check at the time it was
+// adopted or kept; a re-plan slower than cycle_budget_ms is discarded (keep the last checked one,
+// or stop).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rhap/distance/field.h"
+#include "rhap/planning/planner.h"
+
+namespace rhap::planning {
+
+struct RecedingHorizonParams {
+  PlannerParams planner = PlannerParams::rhap_hsr();  // each solve
+  double support_dt_s = 0.5;                          // spacing of support states (release: 0.5 s)
+  int min_states = 3;                                 // support states of a plan, at least ...
+  int max_states = 60;               // ... and at most (longer plans get a wider spacing)
+  double speed_fraction = 0.8;       // the time estimate drives each joint at this × its limit
+  double min_time_s = 2.0;           // shortest plan duration
+  int max_failed_attempts = 3;       // more failures in a row → restart from a straight line
+  double keep_abs_tolerance = 1e-3;  // absolute slack of the keep test (cost units)
+  int check_per_interval = 10;       // dense collision check resolution
+  double goal_position_tol_m = 0.05;
+  double goal_yaw_tol_rad = 0.1;
+  double goal_joint_tol = 0.02;
+  double cycle_budget_ms = 250.0;  // a re-plan slower than this is discarded
+  void validate() const;
+};
+
+enum class CycleAction {
+  kGoalReached,            // at the goal: hold
+  kKept,                   // the current trajectory is still good
+  kReplanned,              // a new collision-free trajectory (warm-started)
+  kRecovered,              // a new collision-free trajectory from a straight-line restart
+  kKeptAfterFailedReplan,  // re-planning failed but the current trajectory is still collision-free
+  kStopped,                // no collision-free trajectory: hold the current configuration
+};
+const char* to_string(CycleAction a);
+
+struct CycleResult {
+  CycleAction action = CycleAction::kStopped;
+  std::string message;
+  double e_now = 0.0, e_plan = 0.0;  // the keep test's costs (when a trajectory existed)
+  double plan_ms = 0.0;              // time spent in this cycle's solves
+  int solves = 0;
+  bool budget_missed = false;
+  PlanResult last_plan;  // the last solve of this cycle (when solves > 0)
+};
+
+class RecedingHorizonPlanner {
+ public:
+  RecedingHorizonPlanner(std::shared_ptr<const robot::RobotModel> robot,
+                         std::shared_ptr<const distance::TimedField3> field,
+                         RecedingHorizonParams params = {});
+  // Starts a new task (forgets the current trajectory). goal_q of size dof, finite, inside the
+  // joint limits (rhap::Error otherwise).
+  void set_goal(const VecX& goal_q);
+  // One check tick at absolute time t_s with the robot's current configuration and velocity
+  // (velocities in the planner's coordinates: body frame for an SE(2) base).
+  CycleResult cycle(double t_s, const VecX& q, const VecX& v);
+  // What to execute: valid when has_trajectory(); after kStopped / kGoalReached, none.
+  bool has_trajectory() const { return has_trajectory_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  bool goal_reached(const VecX& q) const;
+  // Duration the planner would give a plan from q to the goal.
+  double estimate_time_s(const VecX& q) const;
+  // Optional: a collision-free base path (x, y points) from a position to the goal's base, used
+  // to initialise the first plan and every straight-line restart (GPMP2 from a straight line
+  // through a wall finds no way around it). Empty result = no guess (straight line).
+  using BasePathGuess = std::function<std::vector<Vec2>(const Vec2& from_m)>;
+  void set_base_path_guess(BasePathGuess guess) { base_guess_ = std::move(guess); }
+  const RecedingHorizonParams& params() const { return params_; }
+  int replans() const { return replans_; }
+  int recoveries() const { return recoveries_; }
+
+ private:
+  // ½Σ‖e‖² of the obstacle factors of support states with t ≥ t_s (the keep test's cost).
+  double remaining_obstacle_cost(const Trajectory& t, double t_s) const;
+  // Dense collision check of t from t_s to its end.
+  bool collision_free_from(const Trajectory& t, double t_s, double* min_clearance_m) const;
+  PlanResult solve(double t_s, const VecX& q, const VecX& v, bool warm);
+
+  std::shared_ptr<const robot::RobotModel> robot_;
+  std::shared_ptr<const distance::TimedField3> field_;
+  RecedingHorizonParams params_;
+  Planner<3> planner_;
+  VecX goal_q_;
+  bool has_goal_ = false;
+  bool has_trajectory_ = false;
+  Trajectory trajectory_;
+  std::vector<double> plan_costs_;  // obstacle cost of each support state when adopted
+  BasePathGuess base_guess_;
+  int failed_attempts_ = 0;
+  int replans_ = 0, recoveries_ = 0;
+};
+
+}  // namespace rhap::planning

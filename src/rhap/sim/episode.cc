@@ -1,0 +1,293 @@
+#include "rhap/sim/episode.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <random>
+
+#include "rhap/core/error.h"
+#include "rhap/core/timer.h"
+#include "rhap/distance/edt.h"
+#include "rhap/distance/grid_field.h"
+#include "rhap/distance/primitives.h"
+#include "rhap/gp/se2.h"
+#include "rhap/grid/collapse.h"
+#include "rhap/robot/mobile_manipulator.h"
+#include "rhap/sim/walkers.h"
+
+namespace rhap::sim {
+namespace {
+
+// Body-frame velocity of an SE(2)×Rⁿ configuration change over dt.
+VecX body_velocity(const VecX& q0, const VecX& q1, double dt) {
+  VecX v = (q1 - q0) / dt;
+  v[2] = gp::se2::wrap_angle(q1[2] - q0[2]) / dt;
+  const double c = std::cos(q1[2]), s = std::sin(q1[2]);
+  const double vx = v[0], vy = v[1];
+  v[0] = c * vx + s * vy;
+  v[1] = -s * vx + c * vy;
+  return v;
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode, uint64_t seed,
+                          const EpisodeParams& ep) {
+  EpisodeResult result;
+  result.scenario = sc.name;
+  result.method = pipeline::to_string(mode);
+  result.seed = seed;
+  std::mt19937_64 rng(seed * 7919 + 17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+
+  // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor.
+  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
+  auto static_field = std::make_shared<distance::GridDistanceField3>(
+      distance::GridDistanceField3::from_occupancy(occ));
+  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
+  auto floor_field =
+      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
+  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
+
+  // Walkers: every route point is a walker goal.
+  std::vector<Vec2> walker_goals;
+  std::vector<WalkerSpec> specs;
+  for (size_t i = 0; i < sc.people.size(); ++i) {
+    const io::ScenarioPerson& p = sc.people[i];
+    WalkerSpec s;
+    s.id = static_cast<int>(i) + 1;
+    const double a = 2 * M_PI * unit(rng), r = p.start_jitter_m * std::sqrt(unit(rng));
+    s.start_m = p.start_m + r * Vec2(std::cos(a), std::sin(a));
+    s.start_delay_s = p.start_delay_s[0] + (p.start_delay_s[1] - p.start_delay_s[0]) * unit(rng);
+    s.speed_mps = p.speed_mps[0] + (p.speed_mps[1] - p.speed_mps[0]) * unit(rng);
+    std::vector<Vec2> route = p.route_m;
+    if (p.choose_one) {
+      route = {p.route_m[std::min(p.route_m.size() - 1,
+                                  static_cast<size_t>(unit(rng) * p.route_m.size()))]};
+    }
+    for (const Vec2& g : route) {
+      s.route.push_back(static_cast<int>(walker_goals.size()));
+      walker_goals.push_back(g);
+    }
+    specs.push_back(s);
+  }
+  std::unique_ptr<WalkerWorld> walkers;
+  if (!specs.empty()) {
+    try {
+      walkers = std::make_unique<WalkerWorld>(floor_sdf, walker_goals, WalkerParams{}, seed);
+      for (size_t i = 0; i < specs.size(); ++i) walkers->add(specs[i]);
+    } catch (const Error& e) {
+      throw Error(sc.file + ": people: " + e.what());
+    }
+  }
+
+  // The robot must start free of obstacles.
+  std::vector<Vec3> centres;
+  robot->sphere_centres(sc.start_q, &centres);
+  for (size_t s = 0; s < centres.size(); ++s) {
+    const double d = static_field->distance(centres[s]);
+    check(d >= robot->spheres()[s].radius_m, sc.file,
+          "start: the robot starts in collision (sphere " + std::to_string(s) + " clearance " +
+              format_number(d - robot->spheres()[s].radius_m) + " m)");
+  }
+
+  pipeline::PipelineParams pp;
+  pp.mode = mode;
+  pp.planner.planner = planning::PlannerParams::rhap_hsr();
+  // Perceived positions are noisy (σ = perception_noise_m): estimate the person's velocity over
+  // two observation steps, and treat slower than 0.25 m/s as standing (a still person's noise
+  // alone reads ~0.1 m/s over one 0.4 s step).
+  pp.predictor.velocity_steps = 2;
+  pp.predictor.min_speed_mps = 0.25;
+  // A goal behind the person (more than 90° off their heading) is not where they are going; it
+  // happens when they stop at one goal and the only other lies behind them.
+  pp.predictor.max_goal_bearing_rad = M_PI / 2;
+  pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
+  try {
+    pipe.set_goal(sc.goal_q);
+  } catch (const Error& e) {
+    throw Error(sc.file + ": goal: " + e.what());
+  }
+
+  // A base path guess for cold starts: descent of the geodesic distance to the goal's base on the
+  // floor map, with the robot's clearance (walls between start and goal defeat straight lines).
+  NavigationParams robot_nav;
+  robot_nav.clearance_m = 0.45;
+  robot_nav.approach_radius_m = 0.0;
+  robot_nav.approach_clearance_m = 0.0;
+  std::shared_ptr<NavigationField> goal_nav;
+  try {
+    goal_nav = std::make_shared<NavigationField>(floor_sdf, sc.goal_q.head<2>(), robot_nav);
+  } catch (const Error& e) {
+    throw Error(sc.file + ": goal: " + e.what());
+  }
+  pipe.set_base_path_guess([goal_nav](const Vec2& from) {
+    std::vector<Vec2> path = {from};
+    Vec2 p = from;
+    for (int i = 0; i < 4000 && goal_nav->distance_m(p) > 0.1; ++i) {
+      p += 0.05 * goal_nav->direction(p);
+      if ((p - path.back()).norm() >= 0.25) path.push_back(p);
+    }
+    path.push_back(goal_nav->goal());
+    return path;
+  });
+
+  VecX q = sc.start_q, v = VecX::Zero(8);
+  const VecX& vmax = robot->limits().velocity_max;
+  const double check_period = 1.0 / (sc.whole_body ? ep.whole_body_check_hz : ep.base_check_hz);
+  double next_check = 0.0, next_record = 0.0;
+  // True (id, position) of the present people per step, for the perception latency.
+  std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history;
+  std::vector<double> cycle_ms, plan_ms;
+  bool in_contact = false;
+  std::string last_action = "none", last_message;
+  pipeline::CycleReport last;
+  EpisodeMetrics& m = result.metrics;
+  const int steps = static_cast<int>(std::ceil(sc.timeout_s / ep.control_dt_s));
+  for (int step = 0; step <= steps; ++step) {
+    const double t = step * ep.control_dt_s;
+    // People and what perception reports about them.
+    std::vector<Vec2> people;
+    std::vector<int> ids;
+    if (walkers) {
+      for (const WalkerState& w : walkers->walkers())
+        if (w.present()) {
+          people.push_back(w.position_m);
+          ids.push_back(w.id);
+        }
+    }
+    std::vector<std::pair<int, Vec2>> seen_now;
+    for (size_t j = 0; j < people.size(); ++j) seen_now.push_back({ids[j], people[j]});
+    history.push_back({t, seen_now});
+    while (history.size() > 1 && history[1].first <= t - ep.perception_latency_s + 1e-9)
+      history.pop_front();
+    std::vector<pipeline::PersonObservation> obs;
+    if (walkers && history.front().first <= t - ep.perception_latency_s + 1e-9) {
+      const auto& [ts, seen] = history.front();
+      for (const auto& [id, p] : seen)
+        if (unit(rng) >= ep.perception_dropout)
+          obs.push_back({id, ts, p + ep.perception_noise_m * Vec2(gauss(rng), gauss(rng))});
+    }
+    pipe.observe(obs);
+
+    // The pipeline at the check rate.
+    if (t >= next_check - 1e-9 && !m.goal_reached) {
+      next_check += check_period;
+      last = pipe.cycle(t, q, v);
+      ++m.cycles;
+      cycle_ms.push_back(last.total_ms);
+      if (last.plan.solves > 0) plan_ms.push_back(last.total_ms);
+      m.budget_misses += last.plan.budget_missed;
+      last_action = planning::to_string(last.plan.action);
+      last_message = last.plan.message;
+      if (last.plan.action == planning::CycleAction::kStopped) ++m.stops;
+      if (last.plan.action == planning::CycleAction::kGoalReached) {
+        m.goal_reached = true;
+        m.time_to_goal_s = t;
+      }
+    }
+
+    // Metrics at this instant.
+    robot->sphere_centres(q, &centres);
+    bool contact = false;
+    for (size_t s = 0; s < centres.size(); ++s) {
+      const double r = robot->spheres()[s].radius_m;
+      const double d_static = static_field->distance(centres[s]) - r;
+      m.min_obstacle_clearance_m = std::min(m.min_obstacle_clearance_m, d_static);
+      bool hit = d_static < 0.0;
+      if (hit && !in_contact) ++m.obstacle_collisions;
+      for (const Vec2& p : people) {
+        const double d =
+            distance::cylinder_distance(VerticalCylinder{p, pp.composite.person.radius_m,
+                                                         pp.composite.person.height_m, 0.0},
+                                        centres[s]) -
+            r;
+        m.min_person_clearance_m = std::min(m.min_person_clearance_m, d);
+        if (d < 0.0) {
+          if (!in_contact) ++m.person_collisions;
+          hit = true;
+        }
+      }
+      contact |= hit;
+    }
+    if (contact && !in_contact) ++m.collisions;
+    in_contact = contact;
+
+    if (ep.record && t >= next_record - 1e-9) {
+      next_record += ep.record_period_s;
+      Frame f;
+      f.t_s = t;
+      f.q = q;
+      for (size_t s = 0; s < centres.size(); ++s)
+        f.spheres.emplace_back(centres[s].x(), centres[s].y(), robot->spheres()[s].radius_m);
+      f.people = people;
+      f.predictions_t0_s = last.predictions.t0_s;
+      f.predictions_dt_s = pp.composite.dt_s;
+      for (const auto& pr : last.predictions.people) f.predictions.push_back(pr.positions_m);
+      for (int g : last.chosen_goals)
+        f.chosen_goals.push_back(g >= 0 ? sc.person_goals_m[g] : Vec2(NAN, NAN));
+      if (pipe.planner().has_trajectory()) {
+        const planning::Trajectory& tr = pipe.planner().trajectory();
+        VecX qq;
+        for (double tt = t; tt <= tr.time(tr.size() - 1) + 1e-9; tt += 0.25) {
+          tr.at(tt, &qq);
+          f.plan.push_back(qq.head<2>());
+        }
+      }
+      f.collision = contact;
+      f.action = last_action;
+      f.message = last_message;
+      result.frames.push_back(std::move(f));
+    }
+    if (m.goal_reached) break;
+
+    // The robot tracks its trajectory within the velocity limits (holds when it has none).
+    const double dt = ep.control_dt_s;
+    VecX q_next = q;
+    if (pipe.planner().has_trajectory()) {
+      VecX target;
+      pipe.planner().trajectory().at(t + dt, &target);
+      VecX d = target - q;
+      d[2] = gp::se2::wrap_angle(d[2]);
+      // Base translation limited in the body frame (the limits are body-frame velocities).
+      const double c = std::cos(q[2]), s = std::sin(q[2]);
+      double bx = c * d[0] + s * d[1], by = -s * d[0] + c * d[1];
+      bx = std::clamp(bx, -vmax[0] * dt, vmax[0] * dt);
+      by = std::clamp(by, -vmax[1] * dt, vmax[1] * dt);
+      d[0] = c * bx - s * by;
+      d[1] = s * bx + c * by;
+      for (int j = 2; j < 8; ++j) d[j] = std::clamp(d[j], -vmax[j] * dt, vmax[j] * dt);
+      q_next = q + d;
+      q_next[2] = gp::se2::wrap_angle(q_next[2]);
+      // The joints' mechanical stops (a GP-interpolated target may overshoot a limit slightly).
+      const auto& lim = robot->limits();
+      for (int j = 3; j < 8 && lim.lower.size() == 8; ++j)
+        q_next[j] = std::clamp(q_next[j], lim.lower[j], lim.upper[j]);
+    }
+    m.path_length_m += (q_next.head<2>() - q.head<2>()).norm();
+    v = body_velocity(q, q_next, dt);
+    q = q_next;
+    if (walkers) {
+      std::vector<Disc> footprint;
+      if (ep.people_see_whole_robot) {
+        robot->sphere_centres(q, &centres);
+        for (size_t s = 0; s < centres.size(); ++s)
+          footprint.push_back(Disc{centres[s].head<2>(), robot->spheres()[s].radius_m});
+      } else {
+        footprint.push_back(Disc{q.head<2>(), ep.robot_footprint_m});
+      }
+      walkers->step(dt, footprint);
+    }
+  }
+  m.replans = pipe.planner().replans();
+  m.recoveries = pipe.planner().recoveries();
+  if (!cycle_ms.empty()) {
+    m.cycle_median_ms = median(cycle_ms);
+    m.cycle_p99_ms = quantile(cycle_ms, 0.99);
+  }
+  if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
+  return result;
+}
+
+}  // namespace rhap::sim

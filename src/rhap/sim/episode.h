@@ -1,0 +1,71 @@
+#pragma once
+// One simulated run of a scenario with one prediction mode and one seed: walkers (walkers.h) move
+// goal to goal and give way to the robot only at close range; a perception stand-in reports their
+// positions at 20 Hz with noise, latency and dropouts; the pipeline (tracks → predictions →
+// composite fields → receding-horizon planner) runs at the check rate; the robot tracks the
+// trajectory it is handed within its velocity limits at the control rate. Metrics per run, and
+// optionally frames for the replay.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rhap/io/scenario.h"
+#include "rhap/pipeline/predictive_planner.h"
+
+namespace rhap::sim {
+
+struct EpisodeParams {
+  double control_dt_s = 0.05;          // robot control and world step
+  double perception_noise_m = 0.03;    // σ per axis of reported positions
+  double perception_latency_s = 0.1;   // a report at t shows the person at t − latency
+  double perception_dropout = 0.05;    // probability that a report is missing
+  double base_check_hz = 10.0;         // check rate for base goals (release: 10 Hz)
+  double whole_body_check_hz = 5.0;    // ... for arm and whole-body goals (release: 5 Hz)
+  bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
+  double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
+  bool record = false;                 // keep frames for the replay
+  double record_period_s = 0.2;
+};
+
+struct EpisodeMetrics {
+  int collisions = 0;  // contact onsets: robot sphere inside a person or an obstacle
+  int person_collisions = 0;
+  int obstacle_collisions = 0;
+  double min_person_clearance_m = INFINITY;    // min over time of (sphere–cylinder distance)
+  double min_obstacle_clearance_m = INFINITY;  // min over time of (static SDF − sphere radius)
+  bool goal_reached = false;
+  double time_to_goal_s = NAN;
+  double path_length_m = 0.0;  // base path
+  int replans = 0, recoveries = 0, stops = 0, cycles = 0, budget_misses = 0;
+  double cycle_median_ms = 0.0, cycle_p99_ms = 0.0;  // whole pipeline cycle
+  double plan_median_ms = 0.0;                       // re-planning cycles only
+};
+
+struct Frame {
+  double t_s = 0.0;
+  VecX q;                     // robot configuration
+  std::vector<Vec3> spheres;  // x, y, radius of each body sphere (top view)
+  std::vector<Vec2> people;   // true person positions (present ones)
+  double predictions_t0_s = 0.0;
+  double predictions_dt_s = 0.5;
+  std::vector<std::vector<Vec2>> predictions;  // composited positions per tracked person
+  std::vector<Vec2> chosen_goals;              // rhap: the MAP goal per tracked person (NaN: none)
+  std::vector<Vec2> plan;                      // the planned base path (every 0.25 s)
+  bool collision = false;
+  std::string action;   // the pipeline's last cycle action
+  std::string message;  // ... and what it said
+};
+
+struct EpisodeResult {
+  std::string scenario, method;
+  uint64_t seed = 0;
+  EpisodeMetrics metrics;
+  std::vector<Frame> frames;  // when recorded
+};
+
+// Throws rhap::Error naming the scenario file for a robot starting in collision, a person spawned
+// in collision or a goal inside an obstacle.
+EpisodeResult run_episode(const io::Scenario& scenario, pipeline::PredictionMode mode,
+                          uint64_t seed, const EpisodeParams& params = {});
+
+}  // namespace rhap::sim
