@@ -18,7 +18,7 @@ DEB_PACKAGES = build-essential cmake pkg-config libeigen3-dev libomp-dev libopen
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 RHAP := $(BUILD)/bin/rhap
 
-.PHONY: all deps configure build run test test-asan install-check bench format clean
+.PHONY: all deps configure build run demo test test-asan install-check bench format clean
 
 all: build
 
@@ -41,6 +41,11 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
+	mkdir -p out
+	$(RHAP) sim --all --method all --seeds 3 --html out/replay.html
+	@echo "replay: out/replay.html (open it in a browser)"
+
+demo: build
 	$(RHAP) demo --out out
 
 test: build

@@ -27,6 +27,7 @@ struct SimOptions {
   int seeds = 5;
   int first_seed = 0;
   bool json = false;
+  bool people_ignore_robot = false;
   std::string html;
   std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
 };
@@ -105,6 +106,7 @@ int run_sim(const SimOptions& o) {
         const uint64_t seed = static_cast<uint64_t>(o.first_seed + k);
         sim::EpisodeParams ep;
         ep.record = !o.html.empty() && k == 0;
+        ep.people_give_way = !o.people_ignore_robot;
         sim::EpisodeResult r = sim::run_episode(sc, mode, seed, ep);
         const sim::EpisodeMetrics& m = r.metrics;
         ++s.runs;
@@ -185,6 +187,9 @@ Command add_sim(CLI::App& root) {
   app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
   app->add_option("--scenarios-dir", o->scenario_dir, "where scenario names are looked up")
       ->capture_default_str();
+  app->add_flag("--people-ignore-robot", o->people_ignore_robot,
+                "people walk as if the robot were not there (default: they give way at close "
+                "range)");
   app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");
   app->add_option("--html", o->html, "write a self-contained replay of seed 0 of each run");
   return {app, [o] { return run_sim(*o); }};

@@ -270,7 +270,9 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     q = q_next;
     if (walkers) {
       std::vector<Disc> footprint;
-      if (ep.people_see_whole_robot) {
+      if (!ep.people_give_way) {
+        // nothing: the walkers do not see the robot
+      } else if (ep.people_see_whole_robot) {
         robot->sphere_centres(q, &centres);
         for (size_t s = 0; s < centres.size(); ++s)
           footprint.push_back(Disc{centres[s].head<2>(), robot->spheres()[s].radius_m});

@@ -21,6 +21,7 @@ struct EpisodeParams {
   double perception_dropout = 0.05;    // probability that a report is missing
   double base_check_hz = 10.0;         // check rate for base goals (release: 10 Hz)
   double whole_body_check_hz = 5.0;    // ... for arm and whole-body goals (release: 5 Hz)
+  bool people_give_way = true;         // false: people walk as if the robot were not there
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# rhap sim end to end: --json rows (scenario, method, collisions), the table, bad input (exit 2),
+# and the one-file HTML replay opened in headless Chromium: renders without console errors and
+# moving the time slider changes the frame (the page's #selftest). Chromium absent: that part
+# is skipped with a message (Debian package `chromium`; .ci/run installs it).
+set -uo pipefail
+rhap=$1
+src=$2
+dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+fail=0
+check() { if eval "$1"; then echo "ok: $2"; else echo "FAIL: $2"; fail=1; fi; }
+
+"$rhap" sim --scenario change_of_places --method all --seeds 1 --json \
+  --html "$dir/replay.html" >"$dir/sim.json" 2>"$dir/err.txt"
+check '$py -c "
+import json; j=json.load(open(\"$dir/sim.json\"))
+rows=j[\"rows\"]; assert len(rows)==3
+assert {r[\"method\"] for r in rows}=={\"none\",\"cvm\",\"rhap\"}
+for r in rows: assert r[\"scenario\"]==\"change_of_places\" and isinstance(r[\"collisions\"], int)"' \
+  "--json rows carry scenario, method and collisions"
+check 'grep -q "runs" "$dir/err.txt"' "progress on stderr"
+check '[ -s "$dir/replay.html" ] && ! grep -q "https\?://" "$dir/replay.html"' \
+  "replay written, self-contained (no network references)"
+"$rhap" sim --scenario "$src/examples/scenarios/multi_goal.yaml" --method rhap --seeds 1 \
+  >"$dir/table.txt" 2>/dev/null
+check 'grep -q "multi_goal" "$dir/table.txt" && grep -q "rhap" "$dir/table.txt"' \
+  "a scenario given by file; the table"
+
+expect() {  # expect CODE PATTERN -- command...
+  local code=$1 pattern=$2; shift 3
+  local err rc
+  err=$("$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" != "$code" ] || ! grep -q -- "$pattern" <<<"$err"; then
+    echo "FAIL: '$*' exited $rc (want $code), stderr: $err"; fail=1
+  else
+    echo "ok: $* -> $rc: $(head -c 160 <<<"$err" | tr '\n' ' ')"
+  fi
+}
+expect 2 "no_such" -- "$rhap" sim --scenario no_such
+expect 2 "unknown" -- "$rhap" sim --scenario change_of_places --method oracle
+expect 2 "seeds" -- "$rhap" sim --scenario change_of_places --seeds 0
+printf 'scene: %s/examples/scenes/ihm_hall.yaml\nstart: [0,0,0,0,0,0,0,0]\ngoal: [1,0,0,0,0,0,0,0]\nwings: 2\n' "$src" > "$dir/bad.yaml"
+expect 2 "wings" -- "$rhap" sim --scenario "$dir/bad.yaml"
+
+chrome=""
+for c in chromium chromium-browser google-chrome; do command -v "$c" >/dev/null && chrome=$c && break; done
+if [ -z "$chrome" ]; then
+  echo "skip: no chromium on PATH; the replay's browser check did not run"
+  [ $fail = 0 ] && exit 77 || exit 1
+fi
+out=$(timeout 120 "$chrome" --headless --no-sandbox --disable-gpu --virtual-time-budget=5000 \
+      --dump-dom "file://$dir/replay.html#selftest" 2>/dev/null | grep -o '<pre id="selftest"[^>]*>[^<]*' | sed 's/.*>//')
+check '[[ "$out" == "SELFTEST PASS"* ]]' "replay renders in Chromium without errors; the slider moves the frame ($out)"
+exit $fail

@@ -1,0 +1,105 @@
+#include "rhap/sim/episode.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "rhap/core/error.h"
+#include "rhap/io/scenario.h"
+
+namespace rhap::sim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios/";
+
+TEST(Scenarios, TheFiveExperimentsParse) {
+  for (const char* name : {"change_of_places", "change_of_places_obstacle", "multi_goal",
+                           "narrow_passage", "half_wall"}) {
+    const io::Scenario s = io::read_scenario(kScenarios + name + ".yaml");
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.start_q.size(), 8);
+    EXPECT_FALSE(s.people.empty());
+    EXPECT_FALSE(s.person_goals_m.empty());
+  }
+  EXPECT_TRUE(io::read_scenario(kScenarios + "half_wall.yaml").whole_body);
+  EXPECT_TRUE(io::read_scenario(kScenarios + "multi_goal.yaml").people[0].choose_one);
+}
+
+class BadScenario : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rhap_scenario_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    fs::copy_file(std::string(RHAP_SOURCE_DIR) + "/examples/scenes/ihm_hall.yaml",
+                  dir_ / "hall.yaml", fs::copy_options::overwrite_existing);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& body) {
+    const std::string p = (dir_ / "s.yaml").string();
+    std::ofstream(p) << "scene: hall.yaml\nstart: [-2.6, 0, 0, 0, 0, -1.57, -1.57, 0]\n"
+                        "goal: [2.6, 0, 0, 0, 0, -1.57, -1.57, 0]\n"
+                     << body;
+    return p;
+  }
+  std::string error_of(const std::string& path, bool run) {
+    try {
+      const io::Scenario s = io::read_scenario(path);
+      if (run) run_episode(s, pipeline::PredictionMode::kCvm, 0);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(BadScenario, ErrorsNameTheFileAndTheKey) {
+  std::string e = error_of(write("colour: red\n"), false);
+  EXPECT_NE(e.find("s.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("colour"), std::string::npos) << e;
+  e = error_of(write("people:\n  - {start: [1, 0], route: [[2, 0]], hat: 1}\n"), false);
+  EXPECT_NE(e.find("people[0]"), std::string::npos) << e;
+  e = error_of(write("people:\n  - {start: [1, 0], route: []}\n"), false);
+  EXPECT_NE(e.find("route"), std::string::npos) << e;
+  e = error_of(write("goal_kind: flying\n"), false);
+  EXPECT_NE(e.find("goal_kind"), std::string::npos) << e;
+  // A person spawned inside an obstacle, a goal inside one, a robot starting in collision.
+  e = error_of(write("boxes:\n  - {min: [0.5, -0.5, 0], max: [1.5, 0.5, 1]}\n"
+                     "people:\n  - {start: [1.0, 0.0], route: [[-2.0, 1.0]]}\n"),
+               true);
+  EXPECT_NE(e.find("people"), std::string::npos) << e;
+  e = error_of(write("boxes:\n  - {min: [0.5, -0.5, 0], max: [1.5, 0.5, 1]}\n"
+                     "people:\n  - {start: [2.0, 1.5], route: [[1.0, 0.0]]}\n"),
+               true);
+  EXPECT_NE(e.find("people"), std::string::npos) << e;
+  e = error_of(write("boxes:\n  - {min: [-2.9, -0.5, 0], max: [-2.3, 0.5, 1]}\n"), true);
+  EXPECT_NE(e.find("start"), std::string::npos) << e;
+}
+
+TEST(Episode, RhapReachesTheGoalWithoutCollisionInChangeOfPlaces) {
+  const io::Scenario s = io::read_scenario(kScenarios + "change_of_places.yaml");
+  EpisodeParams p;
+  p.record = true;
+  const EpisodeResult r = run_episode(s, pipeline::PredictionMode::kRhap, 1, p);
+  EXPECT_TRUE(r.metrics.goal_reached);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(r.metrics.path_length_m, 5.0);
+  EXPECT_GT(r.metrics.cycles, 100);
+  EXPECT_GT(r.metrics.replans, 0);
+  ASSERT_FALSE(r.frames.empty());
+  EXPECT_EQ(r.frames.front().spheres.size(), 22u);
+  // The person was tracked and predicted at some point.
+  bool predicted = false;
+  for (const Frame& f : r.frames) predicted |= !f.predictions.empty();
+  EXPECT_TRUE(predicted);
+  // Deterministic for a seed.
+  const EpisodeResult again = run_episode(s, pipeline::PredictionMode::kRhap, 1, p);
+  EXPECT_EQ(again.metrics.replans, r.metrics.replans);
+  EXPECT_DOUBLE_EQ(again.metrics.path_length_m, r.metrics.path_length_m);
+}
+
+}  // namespace
+}  // namespace rhap::sim
