@@ -159,13 +159,22 @@ void WalkerWorld::substep(double h, const std::vector<Disc>& robot) {
         away = diff / diff.norm();
       }
     }
-    if (std::isfinite(nearest) && v_des.norm() > 1e-6) {
+    if (!std::isfinite(nearest)) {
+      s.pass_side = 0;  // out of range: the next encounter chooses again
+    } else if (v_des.norm() > 1e-6) {
       const Vec2 ahead = v_des.normalized();
+      const Vec2 right(ahead.y(), -ahead.x());
+      if (s.pass_side == 0) {
+        // Chosen once per encounter, from the robot's centroid: the side the walker is already
+        // on, the right when nearly head-on (no flipping between spheres).
+        Vec2 c = Vec2::Zero();
+        for (const Disc& r : robot) c += r.centre_m;
+        c /= static_cast<double>(robot.size());
+        s.pass_side = (s.position_m - c).dot(right) < -0.1 ? -1 : 1;
+      }
       if (away.dot(ahead) < 0.0) {  // the robot is in front
-        const Vec2 right(ahead.y(), -ahead.x());
-        const double side = away.dot(right) < -0.05 ? -1.0 : 1.0;
         const double w = std::exp((P.radius_m - nearest) / P.robot_range_m);
-        a += P.robot_sidestep_mps2 * w * (-away.dot(ahead)) * side * right;
+        a += P.robot_sidestep_mps2 * w * (-away.dot(ahead)) * s.pass_side * right;
       }
     }
     accel[i] = a;

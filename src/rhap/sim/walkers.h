@@ -9,8 +9,8 @@
 // its route (or a random other goal, preferring goals no one else is at or heading for). The
 // robot is avoided only within robot_react_distance_m (d_r: distance to the nearest robot disc's
 // edge, n_r away from it, ê the walking direction, ê⊥ its right, s = +1 unless the walker is
-// already left of the robot): people give way at close range and step around a robot in their
-// way; they are not scripted to dodge.
+// already left of the robot's centroid, chosen once per encounter): people give way at close range
+// and step around a robot in their way; they are not scripted to dodge.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -71,6 +71,7 @@ struct WalkerState {
   double preferred_speed_mps = 0.0;
   double pause_left_s = 0.0;
   double stalled_s = 0.0;  // time walking at < 0.1 m/s (held up near a goal counts as arrival)
+  int pass_side = 0;       // +1 / −1: passing the robot on the right / left (0: not near it)
   int goals_reached = 0;
   bool present() const { return phase != Phase::kWaiting; }
 };
