@@ -4,16 +4,7 @@ set -uo pipefail
 rhap=$1
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 fail=0
-expect() {  # expect CODE PATTERN -- command...
-  local code=$1 pattern=$2; shift 3
-  local err rc
-  err=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || ! grep -q -- "$pattern" <<<"$err"; then
-    echo "FAIL: '$*' exited $rc (want $code), stderr: $err"; fail=1
-  else
-    echo "ok: $* -> $rc: $(head -c 160 <<<"$err" | tr '\n' ' ')"
-  fi
-}
+source "$(dirname "$0")/lib.bash"
 printf 'not a numpy file' > "$dir/bad.npy"
 # A 1-D uint8 array (valid .npy, wrong rank for edt).
 printf '\x93NUMPY\x01\x00\x76\x00{'"'"'descr'"'"': '"'"'|u1'"'"', '"'"'fortran_order'"'"': False, '"'"'shape'"'"': (4,), }' > "$dir/rank1.npy"

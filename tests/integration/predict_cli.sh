@@ -8,7 +8,7 @@ rhap=$1
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 fail=0
-check() { if eval "$1"; then echo "ok: $2"; else echo "FAIL: $2"; fail=1; fi; }
+source "$(dirname "$0")/lib.bash"
 
 "$rhap" dataset generate --minutes 4 --seed 3 "$dir/w.csv" --png "$dir/w.png" >/dev/null 2>&1
 check '[ -s "$dir/w.csv" ] && [ -s "$dir/w.goals.txt" ] && [ -s "$dir/w.map.yaml" ] && [ -s "$dir/w.png" ]' \
@@ -45,16 +45,6 @@ for x,y in zip(a,b):
   assert abs(x[\"ade\"]-y[\"ade\"])<1e-9 and abs(x[\"fde_std\"]-y[\"fde_std\"])<1e-9"' \
   "two shards merge to the unsharded table"
 
-expect() {  # expect CODE PATTERN -- command...
-  local code=$1 pattern=$2; shift 3
-  local err rc
-  err=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || ! grep -q -- "$pattern" <<<"$err"; then
-    echo "FAIL: '$*' exited $rc (want $code), stderr: $err"; fail=1
-  else
-    echo "ok: $* -> $rc: $(head -c 160 <<<"$err" | tr '\n' ' ')"
-  fi
-}
 printf 't_s,id,x_m,y_m\n0.0,1,0.5,0.5\n0.1,1,0.6\n' > "$dir/short.csv"
 printf 't_s,id,x_m,y_m\n0.0,1,0.5,abc\n' > "$dir/nan.csv"
 printf 't,id,x,y\n0.0,1,0.5,0.5\n' > "$dir/header.csv"

@@ -9,7 +9,7 @@ src=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 fail=0
-check() { if eval "$1"; then echo "ok: $2"; else echo "FAIL: $2"; fail=1; fi; }
+source "$(dirname "$0")/lib.bash"
 
 "$rhap" sim --scenario change_of_places --method all --seeds 1 --json \
   --html "$dir/replay.html" >"$dir/sim.json" 2>"$dir/err.txt"
@@ -27,16 +27,6 @@ check '[ -s "$dir/replay.html" ] && ! grep -q "https\?://" "$dir/replay.html"' \
 check 'grep -q "multi_goal" "$dir/table.txt" && grep -q "rhap" "$dir/table.txt"' \
   "a scenario given by file; the table"
 
-expect() {  # expect CODE PATTERN -- command...
-  local code=$1 pattern=$2; shift 3
-  local err rc
-  err=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" != "$code" ] || ! grep -q -- "$pattern" <<<"$err"; then
-    echo "FAIL: '$*' exited $rc (want $code), stderr: $err"; fail=1
-  else
-    echo "ok: $* -> $rc: $(head -c 160 <<<"$err" | tr '\n' ' ')"
-  fi
-}
 expect 2 "no_such" -- "$rhap" sim --scenario no_such
 expect 2 "unknown" -- "$rhap" sim --scenario change_of_places --method oracle
 expect 2 "seeds" -- "$rhap" sim --scenario change_of_places --seeds 0
