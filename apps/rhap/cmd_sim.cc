@@ -2,14 +2,18 @@
 //          [--html OUT.html]
 // The paper's experiments in simulation: a method × metric table per scenario over seeds.
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "commands.h"
 #include "replay_html.h"
 #include "rhap/core/error.h"
+#include "rhap/core/parallel.h"
 #include "rhap/core/timer.h"
 #include "rhap/io/scenario.h"
 #include "rhap/sim/episode.h"
@@ -26,6 +30,7 @@ struct SimOptions {
   std::string method = "all";
   int seeds = 5;
   int first_seed = 0;
+  int jobs = 0;  // 0 = all cores
   bool json = false;
   bool people_ignore_robot = false;
   std::string html;
@@ -97,42 +102,78 @@ int run_sim(const SimOptions& o) {
   const int total = static_cast<int>(scenarios.size() * modes.size()) * o.seeds;
   int done = 0;
   Stopwatch clock;
-  for (const io::Scenario& sc : scenarios) {
-    for (pipeline::PredictionMode mode : modes) {
-      Summary s;
-      s.scenario = sc.name;
-      s.method = pipeline::to_string(mode);
-      for (int k = 0; k < o.seeds; ++k) {
-        const uint64_t seed = static_cast<uint64_t>(o.first_seed + k);
-        sim::EpisodeParams ep;
-        ep.record = !o.html.empty() && k == 0;
-        ep.people_give_way = !o.people_ignore_robot;
-        sim::EpisodeResult r = sim::run_episode(sc, mode, seed, ep);
-        const sim::EpisodeMetrics& m = r.metrics;
-        ++s.runs;
-        s.collisions += m.collisions;
-        s.runs_with_collision += m.collisions > 0;
-        s.goal_reached += m.goal_reached;
-        if (m.goal_reached) s.time_to_goal.push_back(m.time_to_goal_s);
-        if (std::isfinite(m.min_person_clearance_m))
-          s.person_clearance.push_back(m.min_person_clearance_m);
-        s.obstacle_clearance.push_back(m.min_obstacle_clearance_m);
-        s.path.push_back(m.path_length_m);
-        s.cycle_med.push_back(m.cycle_median_ms);
-        s.cycle_p99.push_back(m.cycle_p99_ms);
-        s.replans += m.replans;
-        s.recoveries += m.recoveries;
-        s.stops += m.stops;
-        s.budget_misses += m.budget_misses;
-        ++done;
-        std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << sc.name << ", "
-                  << s.method << ", seed " << seed << ": "
-                  << (m.collisions ? "COLLISION" : "no collision") << ", "
-                  << (m.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
-        if (ep.record) recorded.push_back(std::move(r));
+  // Every (scenario, method, seed) run is independent: run them on `jobs` threads, then
+  // aggregate in a fixed order (the table does not depend on the thread count).
+  struct Task {
+    size_t scenario;
+    pipeline::PredictionMode mode;
+    int k;
+  };
+  std::vector<Task> tasks;
+  for (size_t i = 0; i < scenarios.size(); ++i)
+    for (pipeline::PredictionMode mode : modes)
+      for (int k = 0; k < o.seeds; ++k) tasks.push_back({i, mode, k});
+  std::vector<sim::EpisodeResult> results(tasks.size());
+  std::atomic<size_t> next{0};
+  std::mutex report;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (size_t t = next++; t < tasks.size(); t = next++) {
+      const Task& task = tasks[t];
+      sim::EpisodeParams ep;
+      ep.record = !o.html.empty() && task.k == 0;
+      ep.people_give_way = !o.people_ignore_robot;
+      try {
+        results[t] = sim::run_episode(scenarios[task.scenario], task.mode,
+                                      static_cast<uint64_t>(o.first_seed + task.k), ep);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        next = tasks.size();
+        return;
       }
-      rows.push_back(s);
+      std::lock_guard<std::mutex> lock(report);
+      const sim::EpisodeResult& r = results[t];
+      ++done;
+      std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "
+                << r.method << ", seed " << r.seed << ": "
+                << (r.metrics.collisions ? "COLLISION" : "no collision") << ", "
+                << (r.metrics.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
     }
+  };
+  const int jobs = std::max(
+      1, std::min<int>(o.jobs > 0 ? o.jobs : num_threads(), static_cast<int>(tasks.size())));
+  ScopedThreads one_thread_each(1);  // the runs are the parallelism
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    sim::EpisodeResult& r = results[t];
+    if (rows.empty() || rows.back().scenario != r.scenario || rows.back().method != r.method) {
+      rows.emplace_back();
+      rows.back().scenario = r.scenario;
+      rows.back().method = r.method;
+    }
+    Summary& s = rows.back();
+    const sim::EpisodeMetrics& m = r.metrics;
+    ++s.runs;
+    s.collisions += m.collisions;
+    s.runs_with_collision += m.collisions > 0;
+    s.goal_reached += m.goal_reached;
+    if (m.goal_reached) s.time_to_goal.push_back(m.time_to_goal_s);
+    if (std::isfinite(m.min_person_clearance_m))
+      s.person_clearance.push_back(m.min_person_clearance_m);
+    s.obstacle_clearance.push_back(m.min_obstacle_clearance_m);
+    s.path.push_back(m.path_length_m);
+    s.cycle_med.push_back(m.cycle_median_ms);
+    s.cycle_p99.push_back(m.cycle_p99_ms);
+    s.replans += m.replans;
+    s.recoveries += m.recoveries;
+    s.stops += m.stops;
+    s.budget_misses += m.budget_misses;
+    if (!r.frames.empty()) recorded.push_back(std::move(r));
   }
   std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
   if (o.json) {
@@ -185,6 +226,8 @@ Command add_sim(CLI::App& root) {
   app->add_option("--method", o->method, "none, cvm, rhap or all")->default_val("all");
   app->add_option("--seeds", o->seeds, "runs per scenario and method")->default_val(5);
   app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
+  app->add_option("--jobs", o->jobs, "runs in parallel (0 = all cores; 1 for timing)")
+      ->default_val(0);
   app->add_option("--scenarios-dir", o->scenario_dir, "where scenario names are looked up")
       ->capture_default_str();
   app->add_flag("--people-ignore-robot", o->people_ignore_robot,
