@@ -33,7 +33,7 @@ double median_gap(const prediction::Dataset& d) {
 }  // namespace
 
 void DatasetOptions::add_to(CLI::App* app, bool with_map) {
-  app->add_option("--dataset", path, "tracks: ATLAS .ndjson, ETH/UCY .txt or rhap .csv")
+  app->add_option("dataset,--dataset", path, "tracks: ATLAS .ndjson, ETH/UCY .txt or rhap .csv")
       ->required();
   app->add_option("--format", format, "atlas, eth or csv (default: from the extension)")
       ->check(CLI::IsMember({"atlas", "eth", "csv"}));
