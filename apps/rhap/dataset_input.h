@@ -17,8 +17,8 @@ struct DatasetOptions {
   double frame_period_s = 0.0;  // seconds per file frame; 0 = infer (one median frame gap = step)
   double step_s = 0.4;          // the protocol step the inference assumes
   std::string goals_path;       // `x y` per line; empty = discover from the dataset
-  // File goals farther than this outside the tracks' box are dropped (placeholders such as
-  // Hotel's (0, −2.7e5)); 0 = max(20 m, the box's diagonal).
+  // File goals farther than this outside the tracks' box are dropped (rows that are no real
+  // destination, such as Hotel's (0, −2.7e5)); 0 = max(20 m, the box's diagonal).
   double goal_margin_m = 0.0;
   std::string map_path, homography_path, obstacles_path;
   double map_cell_m = 0.1;
