@@ -19,6 +19,7 @@
 #include "rhap/prediction/evaluate.h"
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/prediction/social_force.h"
+#include "robot_choice.h"
 
 namespace rhap::cli {
 namespace {
@@ -70,21 +71,10 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// A comma list of numbers (parse_vector's rules: finite, at least one).
 std::vector<double> parse_numbers(const std::string& s, const std::string& what) {
-  std::vector<double> out;
-  for (const std::string& item : split(s, ',')) {
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    check(used == item.size() && std::isfinite(v), what, "'" + item + "' is not a number");
-    out.push_back(v);
-  }
-  check(!out.empty(), what, "needs at least one value");
-  return out;
+  const VecX v = parse_vector(s, what);
+  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 GpPredictorParams gp_params(const EvalOptions& o) {

@@ -59,6 +59,9 @@ double med(std::vector<double> v) { return v.empty() ? NAN : median(v); }
 double minimum(const std::vector<double>& v) {
   return v.empty() ? NAN : *std::min_element(v.begin(), v.end());
 }
+double maximum(const std::vector<double>& v) {
+  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+}
 
 nlohmann::json row_json(const Summary& s) {
   return {{"scenario", s.scenario},
@@ -78,9 +81,7 @@ nlohmann::json row_json(const Summary& s) {
           {"stops", s.stops},
           {"budget_misses", s.budget_misses},
           {"cycle_median_ms", med(s.cycle_med)},
-          {"cycle_p99_ms", minimum(s.cycle_p99) == minimum(s.cycle_p99)
-                               ? *std::max_element(s.cycle_p99.begin(), s.cycle_p99.end())
-                               : NAN}};
+          {"cycle_p99_ms", maximum(s.cycle_p99)}};
 }
 
 int run_sim(const SimOptions& o) {

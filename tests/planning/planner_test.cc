@@ -54,7 +54,9 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
     std::cout << name << ": " << res.message << ", iterations " << res.solve.iterations
               << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
               << res.solve_ms << " ms\n";
-    if (std::string(name) == "rhap") EXPECT_LE(res.check.max_velocity_ratio, 1.05);
+    if (std::string(name) == "rhap") {
+      EXPECT_LE(res.check.max_velocity_ratio, 1.05);
+    }
   }
 }
 

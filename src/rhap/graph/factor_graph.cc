@@ -104,16 +104,21 @@ double FactorGraph::cost(const Values& values) const {
 
 double FactorGraph::cost(const Values& values, NormalEquations* ne, int* bad_factor) const {
   assert(ne->e_.size() == factors_.size() && "NormalEquations::setup() first");
+  return evaluate_all(values, ne, &ne->e_, nullptr, bad_factor);
+}
+
+double FactorGraph::evaluate_all(const Values& values, NormalEquations* ne, std::vector<VecX>* e,
+                                 std::vector<std::vector<MatX>>* J, int* bad_factor) const {
   *bad_factor = -1;
   double c = 0.0;
   for (int i = 0; i < size(); ++i) {
     const Factor& f = *factors_[i];
     ne->x_.clear();
     for (int k : f.keys()) ne->x_.push_back(&values.at(k));
-    VecX& e = ne->e_[i];
-    f.evaluate(ne->x_, &e, nullptr);
-    if (e.size() != f.dim()) check_sizes(*this, i, values, e, nullptr);
-    const double ci = 0.5 * e.squaredNorm();
+    VecX& ei = (*e)[i];
+    f.evaluate(ne->x_, &ei, J ? &(*J)[i] : nullptr);
+    if (ei.size() != f.dim()) check_sizes(*this, i, values, ei, nullptr);
+    const double ci = 0.5 * ei.squaredNorm();
     if (!std::isfinite(ci)) {
       *bad_factor = i;
       return std::numeric_limits<double>::infinity();
@@ -151,23 +156,7 @@ int FactorGraph::linearize(const Values& values, NormalEquations* ne) const {
 double FactorGraph::evaluate_trial(const Values& values, NormalEquations* ne,
                                    int* bad_factor) const {
   assert(ne->trial_e_.size() == factors_.size() && "NormalEquations::setup() first");
-  *bad_factor = -1;
-  double c = 0.0;
-  for (int i = 0; i < size(); ++i) {
-    const Factor& f = *factors_[i];
-    ne->x_.clear();
-    for (int k : f.keys()) ne->x_.push_back(&values.at(k));
-    VecX& e = ne->trial_e_[i];
-    f.evaluate(ne->x_, &e, &ne->trial_J_[i]);
-    if (e.size() != f.dim()) check_sizes(*this, i, values, e, nullptr);
-    const double ci = 0.5 * e.squaredNorm();
-    if (!std::isfinite(ci)) {
-      *bad_factor = i;
-      return std::numeric_limits<double>::infinity();
-    }
-    c += ci;
-  }
-  return c;
+  return evaluate_all(values, ne, &ne->trial_e_, &ne->trial_J_, bad_factor);
 }
 
 void FactorGraph::accept_trial(NormalEquations* ne) const {

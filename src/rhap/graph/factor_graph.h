@@ -60,6 +60,10 @@ class FactorGraph {
   std::string describe(int i) const;
 
  private:
+  // Residuals (and Jacobians when J is given) of every factor into (*e)[i], (*J)[i]; returns the
+  // cost, or +inf with *bad_factor set at the first non-finite residual.
+  double evaluate_all(const Values& values, NormalEquations* ne, std::vector<VecX>* e,
+                      std::vector<std::vector<MatX>>* J, int* bad_factor) const;
   std::vector<std::shared_ptr<const Factor>> factors_;
 };
 

@@ -111,15 +111,17 @@ double RecedingHorizonPlanner::estimate_time_s(const VecX& q) const {
   return t;
 }
 
-double RecedingHorizonPlanner::remaining_obstacle_cost(const Trajectory& t, double t_s) const {
+double RecedingHorizonPlanner::state_obstacle_cost(double t_s, const VecX& q) const {
   const ObstacleCostParams& o = params_.planner.obstacle;
-  double cost = 0.0;
   VecX h;
-  for (int k = 0; k < t.size(); ++k) {
-    if (t.time(k) < t_s - 1e-9) continue;
-    sphere_hinges<3>(*robot_, *field_, t.time(k), o.epsilon_m, t.q(k), &h, nullptr);
-    cost += 0.5 * h.squaredNorm() / (o.sigma * o.sigma);
-  }
+  sphere_hinges<3>(*robot_, *field_, t_s, o.epsilon_m, q, &h, nullptr);
+  return 0.5 * h.squaredNorm() / (o.sigma * o.sigma);
+}
+
+double RecedingHorizonPlanner::remaining_obstacle_cost(const Trajectory& t, double t_s) const {
+  double cost = 0.0;
+  for (int k = 0; k < t.size(); ++k)
+    if (t.time(k) >= t_s - 1e-9) cost += state_obstacle_cost(t.time(k), t.q(k));
   return cost;
 }
 
@@ -245,14 +247,9 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
   if (adopted) {
     trajectory_ = plan.trajectory;
     has_trajectory_ = true;
-    plan_costs_.assign(trajectory_.size(), 0.0);
-    const ObstacleCostParams& o = params_.planner.obstacle;
-    VecX h;
-    for (int k = 0; k < trajectory_.size(); ++k) {
-      sphere_hinges<3>(*robot_, *field_, trajectory_.time(k), o.epsilon_m, trajectory_.q(k), &h,
-                       nullptr);
-      plan_costs_[k] = 0.5 * h.squaredNorm() / (o.sigma * o.sigma);
-    }
+    plan_costs_.resize(trajectory_.size());
+    for (int k = 0; k < trajectory_.size(); ++k)
+      plan_costs_[k] = state_obstacle_cost(trajectory_.time(k), trajectory_.q(k));
     failed_attempts_ = 0;
     if (restart && replans_ + recoveries_ > 0) {
       ++recoveries_;

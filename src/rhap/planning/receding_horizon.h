@@ -88,7 +88,9 @@ class RecedingHorizonPlanner {
   int recoveries() const { return recoveries_; }
 
  private:
-  // ½Σ‖e‖² of the obstacle factors of support states with t ≥ t_s (the keep test's cost).
+  // ½‖h/σ_obs‖² of the obstacle hinges of configuration q at time t_s.
+  double state_obstacle_cost(double t_s, const VecX& q) const;
+  // Its sum over the support states with t ≥ t_s (the keep test's cost).
   double remaining_obstacle_cost(const Trajectory& t, double t_s) const;
   // Dense collision check of t from t_s to its end.
   bool collision_free_from(const Trajectory& t, double t_s, double* min_clearance_m) const;

@@ -149,16 +149,14 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     const double t = step * ep.control_dt_s;
     // People and what perception reports about them.
     std::vector<Vec2> people;
-    std::vector<int> ids;
+    std::vector<std::pair<int, Vec2>> seen_now;
     if (walkers) {
       for (const WalkerState& w : walkers->walkers())
         if (w.present()) {
           people.push_back(w.position_m);
-          ids.push_back(w.id);
+          seen_now.push_back({w.id, w.position_m});
         }
     }
-    std::vector<std::pair<int, Vec2>> seen_now;
-    for (size_t j = 0; j < people.size(); ++j) seen_now.push_back({ids[j], people[j]});
     history.push_back({t, seen_now});
     while (history.size() > 1 && history[1].first <= t - ep.perception_latency_s + 1e-9)
       history.pop_front();
