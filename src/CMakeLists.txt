@@ -7,7 +7,11 @@ target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rhap PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
                            PRIVATE $<BUILD_INTERFACE:rhap_options> yaml-cpp opencv_core
-                                   opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model)
+                                   opencv_imgproc opencv_imgcodecs opencv_dnn opencv_objdetect
+                                   urdfdom::urdfdom_model)
+# Where `make models` writes the converted dnn segmentation models (perception/dnn_segmenter.h);
+# $RHAP_MODEL_DIR overrides it at run time.
+target_compile_definitions(rhap PRIVATE RHAP_DEFAULT_MODEL_DIR="${PROJECT_BINARY_DIR}/models")
 set_target_properties(rhap PROPERTIES EXPORT_NAME rhap POSITION_INDEPENDENT_CODE ON)
 
 install(TARGETS rhap EXPORT rhapTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
