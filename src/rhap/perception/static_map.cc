@@ -1,0 +1,744 @@
+#include "rhap/perception/static_map.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "rhap/core/error.h"
+#include "rhap/core/parallel.h"
+#include "rhap/core/timer.h"
+#include "rhap/distance/edt.h"
+#include "rhap/grid/connectivity.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace rhap::perception {
+
+grid::GridGeometry3 default_static_map_geometry() {
+  const double s = 0.05;
+  const Vec3i n(256, 256, 32);
+  const Vec3 origin(-0.5 * n.x() * s + 0.5 * s, -0.5 * n.y() * s + 0.5 * s, 0.5 * s);
+  return grid::GridGeometry3::make(n, origin, s, "default static map geometry");
+}
+
+StaticMapParams StaticMapParams::original_release() {
+  StaticMapParams p;
+  p.cloud = DepthCloudParams::original_release();
+  return p;
+}
+
+void StaticMapParams::validate(const std::string& where) const {
+  geometry.validate(where + ": geometry");
+  check(geometry.voxel_size_m.x() == geometry.voxel_size_m.y() &&
+            geometry.voxel_size_m.x() == geometry.voxel_size_m.z(),
+        where, "voxels must be cubic (one voxel_size_m on every axis)");
+  cloud.validate(where + ": cloud");
+  check(std::isfinite(hit_log_odds) && hit_log_odds > 0.0f, where,
+        "hit_log_odds = " + format_number(hit_log_odds) + " must be finite and > 0");
+  check(std::isfinite(miss_log_odds) && miss_log_odds < 0.0f, where,
+        "miss_log_odds = " + format_number(miss_log_odds) + " must be finite and < 0");
+  check(occupancy_threshold > 0.0 && occupancy_threshold < 1.0, where,
+        "occupancy_threshold = " + format_number(occupancy_threshold) + " must lie in (0, 1)");
+  const double thr = std::log(occupancy_threshold / (1.0 - occupancy_threshold));
+  check(std::isfinite(clamp_min_log_odds) && std::isfinite(clamp_max_log_odds) &&
+            clamp_min_log_odds < thr && clamp_max_log_odds > thr,
+        where,
+        "clamp_min_log_odds = " + format_number(clamp_min_log_odds) +
+            " and clamp_max_log_odds = " + format_number(clamp_max_log_odds) +
+            " must be finite and lie below and above the threshold's log-odds " +
+            format_number(thr));
+  check(min_component_voxels >= 0, where, "min_component_voxels must be >= 0");
+  check_positive(sdf_truncation_m, where, "sdf_truncation_m");
+  check_positive(floor_truncation_m, where, "floor_truncation_m");
+  check(full_recompute_fraction >= 0.0 && full_recompute_fraction <= 1.0, where,
+        "full_recompute_fraction = " + format_number(full_recompute_fraction) +
+            " must lie in [0, 1]");
+  check(tile_voxels >= 1, where, "tile_voxels must be >= 1");
+  check(std::isfinite(floor_band.z_min_m) && std::isfinite(floor_band.z_max_m) &&
+            floor_band.z_min_m <= floor_band.z_max_m,
+        where, "floor_band needs finite z_min_m <= z_max_m");
+  check(std::isfinite(prior_occupied_log_odds) && std::isfinite(prior_free_log_odds), where,
+        "prior log-odds must be finite");
+}
+
+namespace {
+
+template <int D>
+struct Box {
+  Veci<D> lo, hi;  // inclusive voxel index range
+  int64_t volume() const { return (hi - lo + Veci<D>::Ones()).prod(); }
+};
+
+template <int D>
+Box<D> grown(const Box<D>& b, int64_t r, const Veci<D>& size) {
+  Box<D> g;
+  for (int a = 0; a < D; ++a) {
+    g.lo[a] = std::max<int64_t>(0, b.lo[a] - r);
+    g.hi[a] = std::min<int64_t>(size[a] - 1, b.hi[a] + r);
+  }
+  return g;
+}
+
+template <int D>
+Box<D> merged(const Box<D>& a, const Box<D>& b) {
+  return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)};
+}
+
+template <int D>
+void check_square(const grid::GridGeometry<D>& g, const char* where) {
+  for (int a = 1; a < D; ++a) {
+    check(g.voxel_size_m[a] == g.voxel_size_m[0], where,
+          "voxels must be cubic/square (one voxel_size_m on every axis), got " + describe(g));
+  }
+}
+
+// Exact EDT, in voxel units, of `occ` restricted to `outer`, written back (scaled by the voxel
+// size and clamped to ±trunc) on `inner` ⊆ outer.
+template <int D>
+struct WindowScratch {
+  grid::OccupancyGrid<D> occ;
+  grid::Grid<float, D> sdf;
+};
+
+template <int D>
+void window_sdf(const grid::OccupancyGrid<D>& occ, const Box<D>& outer, const Box<D>& inner,
+                double voxel_m, double trunc_m, grid::Grid<float, D>* sdf, WindowScratch<D>* ws) {
+  const grid::GridGeometry<D>& g = occ.geometry();
+  const Veci<D> n = outer.hi - outer.lo + Veci<D>::Ones();
+  if (ws->occ.empty() || ws->occ.size() != n) {
+    ws->occ = grid::OccupancyGrid<D>(
+        grid::GridGeometry<D>::make(n, Vec<D>::Zero(), 1.0, "SDF window"), 0);
+  }
+  const int64_t nx = n[0];
+  const int64_t rows = ws->occ.count() / nx;
+  // Copy rows of x.
+  for (int64_t r = 0; r < rows; ++r) {
+    Veci<D> idx = outer.lo;
+    int64_t rest = r;
+    for (int a = 1; a < D; ++a) {
+      idx[a] += rest % n[a];
+      rest /= n[a];
+    }
+    std::copy_n(occ.data() + g.linear(idx), nx, ws->occ.data() + r * nx);
+  }
+  distance::signed_distance(ws->occ, &ws->sdf);
+  const float lo = static_cast<float>(-trunc_m), hi = static_cast<float>(trunc_m);
+  const Veci<D> m = inner.hi - inner.lo + Veci<D>::Ones();
+  const int64_t mrows = m.prod() / m[0];
+  for (int64_t r = 0; r < mrows; ++r) {
+    Veci<D> idx = inner.lo;
+    int64_t rest = r;
+    for (int a = 1; a < D; ++a) {
+      idx[a] += rest % m[a];
+      rest /= m[a];
+    }
+    const float* src = ws->sdf.data() + ws->occ.geometry().linear(idx - outer.lo);
+    float* dst = sdf->data() + g.linear(idx);
+    for (int64_t x = 0; x < m[0]; ++x) {
+      dst[x] = std::clamp(static_cast<float>(voxel_m * static_cast<double>(src[x])), lo, hi);
+    }
+  }
+}
+
+template <int D>
+Box<D> whole(const Veci<D>& size) {
+  return {Veci<D>::Zero(), size - Veci<D>::Ones()};
+}
+
+struct WindowStats {
+  bool full = false;
+  int64_t windows = 0, window_voxels = 0, written = 0;
+};
+
+// Brings `sdf` up to date with `occ` after the voxels in `changed` changed state.
+template <int D>
+WindowStats update_windows(const grid::OccupancyGrid<D>& occ, const std::vector<int64_t>& changed,
+                           double trunc_m, int tile, double full_fraction,
+                           grid::Grid<float, D>* sdf, WindowScratch<D>* ws) {
+  WindowStats st;
+  if (changed.empty()) return st;
+  const grid::GridGeometry<D>& g = occ.geometry();
+  const double voxel_m = g.voxel_size_m[0];
+  // R voxels: a value can change only within R of a change.
+  const double r_d = std::ceil(trunc_m / voxel_m - 1e-9);
+  const int64_t R = r_d > 1e9 ? int64_t{1000000000} : static_cast<int64_t>(r_d);
+  const Veci<D> size = g.size;
+  const auto cost = [&](const Box<D>& b) { return grown(b, 2 * R, size).volume(); };
+  const auto full = [&]() {
+    st = WindowStats{};
+    st.full = true;
+    st.windows = 1;
+    st.window_voxels = occ.count();
+    st.written = occ.count();
+    window_sdf(occ, whole<D>(size), whole<D>(size), voxel_m, trunc_m, sdf, ws);
+    return st;
+  };
+  // Tight boxes of the changes per tile, coarser tiles until there are at most kMaxBoxes.
+  constexpr size_t kMaxBoxes = 48;
+  std::vector<Box<D>> boxes;
+  for (int64_t t = tile;; t *= 2) {
+    Veci<D> nt;
+    for (int a = 0; a < D; ++a) nt[a] = (size[a] + t - 1) / t;
+    const int64_t n_tiles = nt.prod();
+    if (n_tiles > 4 * static_cast<int64_t>(changed.size()) + 4096) continue;  // too fine
+    std::vector<int32_t> slot(static_cast<size_t>(n_tiles), -1);
+    std::vector<std::pair<int64_t, Box<D>>> tiles;
+    for (int64_t l : changed) {
+      const Veci<D> idx = g.unravel(l);
+      int64_t tl = 0;
+      for (int a = D - 1; a >= 0; --a) tl = tl * nt[a] + idx[a] / t;
+      int32_t& s = slot[static_cast<size_t>(tl)];
+      if (s < 0) {
+        s = static_cast<int32_t>(tiles.size());
+        tiles.push_back({tl, Box<D>{idx, idx}});
+      } else {
+        Box<D>& b = tiles[static_cast<size_t>(s)].second;
+        b.lo = b.lo.cwiseMin(idx);
+        b.hi = b.hi.cwiseMax(idx);
+      }
+    }
+    if (tiles.size() > kMaxBoxes && n_tiles > 1) continue;
+    std::sort(tiles.begin(), tiles.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& tb : tiles) boxes.push_back(tb.second);
+    break;
+  }
+  // Greedy: merge two boxes while one window costs no more than the two.
+  for (bool again = true; again;) {
+    again = false;
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      for (size_t j = i + 1; j < boxes.size();) {
+        const Box<D> m = merged(boxes[i], boxes[j]);
+        if (cost(m) <= cost(boxes[i]) + cost(boxes[j])) {
+          boxes[i] = m;
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          again = true;
+          j = i + 1;
+        } else {
+          ++j;
+        }
+      }
+    }
+  }
+  int64_t total = 0;
+  for (const Box<D>& b : boxes) total += cost(b);
+  if (static_cast<double>(total) > full_fraction * static_cast<double>(occ.count())) return full();
+  for (const Box<D>& b : boxes) {
+    const Box<D> outer = grown(b, 2 * R, size);
+    const Box<D> inner = grown(b, R, size);
+    window_sdf(occ, outer, inner, voxel_m, trunc_m, sdf, ws);
+    ++st.windows;
+    st.window_voxels += outer.volume();
+    st.written += inner.volume();
+  }
+  return st;
+}
+
+// Thread-local scratch for the window EDTs (one map per thread is the usual case).
+template <int D>
+WindowScratch<D>& window_scratch() {
+  thread_local WindowScratch<D> ws;
+  return ws;
+}
+
+// Index range [z0, z1] of the voxel centres inside the band (as collapse_height_band counts them).
+void band_range(const grid::GridGeometry3& g, const grid::HeightBand& band, int64_t* z0,
+                int64_t* z1) {
+  *z0 = std::max<int64_t>(
+      0,
+      static_cast<int64_t>(std::ceil((band.z_min_m - g.origin_m.z()) / g.voxel_size_m.z() - 1e-9)));
+  *z1 = std::min<int64_t>(
+      g.size.z() - 1, static_cast<int64_t>(
+                          std::floor((band.z_max_m - g.origin_m.z()) / g.voxel_size_m.z() + 1e-9)));
+}
+
+// Linear-index offsets of the 26 neighbours, with their per-axis offsets.
+struct Neighbours {
+  int dx[26], dy[26], dz[26];
+  int64_t dl[26];
+  explicit Neighbours(const grid::GridGeometry3& g) {
+    int k = 0;
+    for (int z = -1; z <= 1; ++z)
+      for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          dx[k] = x;
+          dy[k] = y;
+          dz[k] = z;
+          dl[k] = x + g.size.x() * (y + g.size.y() * z);
+          ++k;
+        }
+  }
+};
+
+}  // namespace
+
+template <int D>
+grid::Grid<float, D> truncated_signed_distance(const grid::OccupancyGrid<D>& occupancy,
+                                               double truncation_m) {
+  const char* where = "truncated_signed_distance";
+  check(!occupancy.empty(), where, "occupancy grid is empty");
+  check_square(occupancy.geometry(), where);
+  check(truncation_m > 0.0, where,
+        "truncation_m = " + format_number(truncation_m) + " must be > 0");
+  grid::Grid<float, D> out(occupancy.geometry(), 0.0f);
+  WindowScratch<D> ws;
+  const Box<D> all = whole<D>(occupancy.size());
+  window_sdf(occupancy, all, all, occupancy.geometry().voxel_size_m[0], truncation_m, &out, &ws);
+  return out;
+}
+
+template grid::Grid<float, 2> truncated_signed_distance(const grid::OccupancyGrid<2>&, double);
+template grid::Grid<float, 3> truncated_signed_distance(const grid::OccupancyGrid<3>&, double);
+
+StaticMap::StaticMap(const StaticMapParams& params) : params_(params) {
+  params_.validate("StaticMap");
+  threshold_log_odds_ = static_cast<float>(
+      std::log(params_.occupancy_threshold / (1.0 - params_.occupancy_threshold)));
+  const grid::GridGeometry3& g = params_.geometry;
+  log_odds_ = grid::Grid<float, 3>(g, 0.0f);
+  raw_ = grid::OccupancyGrid3(g, 0);
+  filtered_ = grid::OccupancyGrid3(g, 0);
+  marks_ = grid::OccupancyGrid3(g, 0);
+  fill_stamp_ = grid::Grid<uint32_t, 3>(g, 0);
+  done_stamp_ = grid::Grid<uint32_t, 3>(g, 0);
+  floor_occ_ = grid::OccupancyGrid2(grid::floor_geometry(g), 0);
+  band_range(g, params_.floor_band, &band_z0_, &band_z1_);
+  check(band_z0_ <= band_z1_, "StaticMap",
+        "floor_band [" + format_number(params_.floor_band.z_min_m) + ", " +
+            format_number(params_.floor_band.z_max_m) +
+            "] m contains no voxel centre of the map (" + describe(g) + ")");
+  recompute_all();
+}
+
+StaticMapUpdateReport StaticMap::seed(const grid::OccupancyGrid3& prior) {
+  check(prior.geometry() == params_.geometry, "StaticMap::seed",
+        "prior grid is " + describe(prior.geometry()) + " but the map is " +
+            describe(params_.geometry) + "; they must match");
+  for (int64_t i = 0; i < prior.count(); ++i) {
+    log_odds_[i] = prior[i] != 0 ? params_.prior_occupied_log_odds : params_.prior_free_log_odds;
+    raw_[i] = log_odds_[i] > threshold_log_odds_ ? 1 : 0;
+  }
+  return recompute_all();
+}
+
+StaticMapUpdateReport StaticMap::recompute_all() {
+  Stopwatch total;
+  StaticMapUpdateReport rep;
+  for (int64_t i = 0; i < raw_.count(); ++i) raw_[i] = log_odds_[i] > threshold_log_odds_ ? 1 : 0;
+  Stopwatch sw;
+  filter_full();
+  rep.filter_ms = sw.elapsed_ms();
+  fields_full(&rep);
+  rep.total_ms = total.elapsed_ms();
+  return rep;
+}
+
+StaticMapUpdateReport StaticMap::integrate(const RgbdFrame& frame) {
+  return integrate(frame, frame.depth_m);
+}
+
+StaticMapUpdateReport StaticMap::integrate(const RgbdFrame& frame,
+                                           const DepthImage& masked_depth_m) {
+  const std::string where =
+      "StaticMap::integrate (frame at t = " + format_number(frame.depth_stamp_s) + " s)";
+  check(frame.map_T_camera.has_value(), where,
+        "the camera pose (map_T_camera) is unknown; a map update needs it");
+  Stopwatch sw;
+  try {
+    depth_to_cloud(masked_depth_m, frame.intrinsics, *frame.map_T_camera, params_.cloud, &cloud_);
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  const double cloud_ms = sw.elapsed_ms();
+  StaticMapUpdateReport rep = integrate_cloud(cloud_);
+  rep.cloud = cloud_.report;
+  rep.cloud_ms = cloud_ms;
+  rep.total_ms += cloud_ms;
+  return rep;
+}
+
+StaticMapUpdateReport StaticMap::integrate_cloud(const DepthCloud& cloud) {
+  check(cloud.origin_m.allFinite(), "StaticMap::integrate_cloud", "ray origin must be finite");
+  Stopwatch total;
+  StaticMapUpdateReport rep;
+  Stopwatch sw;
+  cast_rays(cloud, &rep);
+  update_log_odds(&rep);
+  rep.raycast_ms = sw.elapsed_ms();
+  rep = finish_update(rep);
+  rep.total_ms = total.elapsed_ms();
+  return rep;
+}
+
+StaticMapUpdateReport StaticMap::apply_observations(std::span<const int64_t> hit_voxels,
+                                                    std::span<const int64_t> miss_voxels) {
+  Stopwatch total;
+  StaticMapUpdateReport rep;
+  Stopwatch sw;
+  const int64_t n = marks_.count();
+  touched_.resize(1);
+  touched_[0].clear();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int64_t l : pass == 0 ? miss_voxels : hit_voxels) {
+      if (l < 0 || l >= n) {
+        for (int64_t t : touched_[0]) marks_[t] = 0;
+        touched_[0].clear();
+        throw Error("StaticMap::apply_observations: voxel index " + std::to_string(l) +
+                    " is outside the map (allowed 0 … " + std::to_string(n - 1) + ")");
+      }
+      if (marks_[l] == 0) touched_[0].push_back(l);
+      marks_[l] |= pass == 0 ? 1 : 2;
+    }
+  }
+  update_log_odds(&rep);
+  rep.raycast_ms = sw.elapsed_ms();
+  rep = finish_update(rep);
+  rep.total_ms = total.elapsed_ms();
+  return rep;
+}
+
+void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
+  const grid::GridGeometry3& g = params_.geometry;
+  const double s = g.voxel_size_m.x();
+  const Vec3 corner = g.min_corner_m();
+  const Vec3 n = g.size.cast<double>();
+  const int64_t nx = g.size.x(), ny = g.size.y(), nz = g.size.z();
+  const Vec3 qo = (cloud.origin_m - corner) / s;  // shifted index: voxel i covers [i, i + 1)
+  const int64_t n_obs = static_cast<int64_t>(cloud.obstacle_m.size());
+  const int64_t n_all = n_obs + static_cast<int64_t>(cloud.clear_m.size());
+  const bool discretize = params_.discretize_rays;
+  const int threads = num_threads();
+  touched_.resize(static_cast<size_t>(threads));
+  for (auto& t : touched_) t.clear();
+  ends_.resize(static_cast<size_t>(threads));
+  uint8_t* marks = marks_.data();
+  constexpr uint8_t kMiss = 1, kHit = 2, kClearEnd = 4;
+  int64_t outside = 0, ends_outside = 0, cast = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : outside, ends_outside, cast)
+  {
+#ifdef _OPENMP
+    const size_t tid = static_cast<size_t>(omp_get_thread_num());
+#else
+    const size_t tid = 0;
+#endif
+    std::vector<int64_t>& mine = touched_[tid];
+    std::vector<RayEnd>& ends = ends_[tid];
+    ends.clear();
+    // Sets `bit`; true when this call set it (first in this update).
+    const auto mark = [&](int64_t l, uint8_t bit) {
+      std::atomic_ref<uint8_t> m(marks[l]);
+      if ((m.load(std::memory_order_relaxed) & bit) != 0) return false;
+      const uint8_t old = m.fetch_or(bit, std::memory_order_relaxed);
+      if (old == 0) mine.push_back(l);
+      return (old & bit) == 0;
+    };
+    // Phase 1: end points. With discretisation one ray per distinct end voxel (to its centre);
+    // ends outside the map always keep their own ray.
+#pragma omp for schedule(static)
+    for (int64_t i = 0; i < n_all; ++i) {
+      const bool is_hit = i < n_obs;
+      const Vec3& e_m = is_hit ? cloud.obstacle_m[static_cast<size_t>(i)]
+                               : cloud.clear_m[static_cast<size_t>(i - n_obs)];
+      const Vec3 qe = (e_m - corner) / s;
+      const int64_t ex = static_cast<int64_t>(std::floor(qe.x()));
+      const int64_t ey = static_cast<int64_t>(std::floor(qe.y()));
+      const int64_t ez = static_cast<int64_t>(std::floor(qe.z()));
+      const bool inside = ex >= 0 && ey >= 0 && ez >= 0 && ex < nx && ey < ny && ez < nz;
+      if (!inside) {
+        if (is_hit) ++ends_outside;
+        ends.push_back({qe, false});
+        continue;
+      }
+      const int64_t l = ex + nx * (ey + ny * ez);
+      if (is_hit) {
+        if (!mark(l, kHit) && discretize) continue;
+      } else if (discretize && !mark(l, kClearEnd)) {
+        continue;
+      }
+      ends.push_back({discretize ? Vec3(ex + 0.5, ey + 0.5, ez + 0.5) : qe, true});
+    }
+    // Phase 2: traverse the rays (Amanatides & Woo), marking misses before the end voxel.
+#pragma omp single
+    {
+      all_ends_.clear();
+      for (const auto& e : ends_) all_ends_.insert(all_ends_.end(), e.begin(), e.end());
+    }
+    const int64_t n_rays = static_cast<int64_t>(all_ends_.size());
+#pragma omp for schedule(dynamic, 256)
+    for (int64_t r = 0; r < n_rays; ++r) {
+      {
+        const RayEnd& re = all_ends_[static_cast<size_t>(r)];
+        ++cast;
+        const Vec3& qe = re.q;
+        const Vec3 d = qe - qo;
+        // Clip the segment qo + t·d, t in [0, 1], to the box [0, n).
+        double t0 = 0.0, t1 = 1.0;
+        bool miss_map = false;
+        for (int a = 0; a < 3; ++a) {
+          if (std::abs(d[a]) < 1e-12) {
+            if (qo[a] < 0.0 || qo[a] >= n[a]) miss_map = true;
+            continue;
+          }
+          double ta = -qo[a] / d[a], tb = (n[a] - qo[a]) / d[a];
+          if (ta > tb) std::swap(ta, tb);
+          t0 = std::max(t0, ta);
+          t1 = std::min(t1, tb);
+        }
+        if (miss_map || t0 > t1) {
+          ++outside;
+          continue;
+        }
+        int64_t end[3] = {static_cast<int64_t>(std::floor(qe.x())),
+                          static_cast<int64_t>(std::floor(qe.y())),
+                          static_cast<int64_t>(std::floor(qe.z()))};
+        const bool end_inside = re.end_inside;
+        int64_t idx[3], step[3];
+        double t_max[3], t_delta[3];
+        int64_t guard = 3;
+        for (int a = 0; a < 3; ++a) {
+          const double qs = qo[a] + t0 * d[a];
+          idx[a] = std::clamp<int64_t>(static_cast<int64_t>(std::floor(qs)), 0, g.size[a] - 1);
+          const double qf = qo[a] + t1 * d[a];
+          const int64_t last =
+              std::clamp<int64_t>(static_cast<int64_t>(std::floor(qf)), 0, g.size[a] - 1);
+          guard += std::abs(last - idx[a]);
+          if (d[a] > 0.0) {
+            step[a] = 1;
+            t_max[a] = (static_cast<double>(idx[a] + 1) - qo[a]) / d[a];
+            t_delta[a] = 1.0 / d[a];
+          } else if (d[a] < 0.0) {
+            step[a] = -1;
+            t_max[a] = (static_cast<double>(idx[a]) - qo[a]) / d[a];
+            t_delta[a] = -1.0 / d[a];
+          } else {
+            step[a] = 0;
+            t_max[a] = std::numeric_limits<double>::infinity();
+            t_delta[a] = std::numeric_limits<double>::infinity();
+          }
+        }
+        for (int64_t k = 0; k <= guard; ++k) {
+          if (end_inside && idx[0] == end[0] && idx[1] == end[1] && idx[2] == end[2]) break;
+          mark(idx[0] + nx * (idx[1] + ny * idx[2]), kMiss);
+          const int a =
+              t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+          if (t_max[a] > t1) break;
+          idx[a] += step[a];
+          if (idx[a] < 0 || idx[a] >= (a == 0 ? nx : a == 1 ? ny : nz)) break;
+          t_max[a] += t_delta[a];
+        }
+      }
+    }
+  }
+  rep->rays += cast;
+  rep->rays_outside_map += outside;
+  rep->ends_outside_map += ends_outside;
+}
+
+void StaticMap::update_log_odds(StaticMapUpdateReport* rep) {
+  raw_flipped_.clear();
+  const float lo = params_.clamp_min_log_odds, hi = params_.clamp_max_log_odds;
+  for (auto& list : touched_) {
+    for (int64_t l : list) {
+      const uint8_t m = marks_[l];
+      marks_[l] = 0;
+      float v = log_odds_[l];
+      if (m & 2) {
+        ++rep->voxels_hit;
+        v += params_.hit_log_odds;
+      } else if (m & 1) {
+        ++rep->voxels_missed;
+        v += params_.miss_log_odds;
+      } else {
+        continue;  // only a de-duplication mark (the end of a clearing ray)
+      }
+      v = std::clamp(v, lo, hi);
+      log_odds_[l] = v;
+      const uint8_t occ = v > threshold_log_odds_ ? 1 : 0;
+      if (occ != raw_[l]) {
+        raw_[l] = occ;
+        raw_flipped_.push_back(l);
+      }
+    }
+    list.clear();
+  }
+  rep->raw_flips = static_cast<int64_t>(raw_flipped_.size());
+}
+
+StaticMapUpdateReport StaticMap::finish_update(StaticMapUpdateReport rep) {
+  ++frames_;
+  Stopwatch sw;
+  if (params_.incremental) {
+    filter_incremental();
+    rep.filter_ms = sw.elapsed_ms();
+    rep.filtered_flips = static_cast<int64_t>(filtered_changed_.size());
+    fields_incremental(&rep);
+  } else {
+    filter_full();
+    rep.filter_ms = sw.elapsed_ms();
+    fields_full(&rep);
+  }
+  return rep;
+}
+
+void StaticMap::filter_full() {
+  filtered_.values() = raw_.values();
+  grid::ComponentFilterParams cp;
+  cp.min_voxels = params_.min_component_voxels;
+  grid::remove_small_components(filtered_, cp);
+  filtered_changed_.clear();
+}
+
+void StaticMap::filter_incremental() {
+  filtered_changed_.clear();
+  const int64_t min_n = params_.min_component_voxels;
+  const auto set = [&](int64_t l, uint8_t v) {
+    if (filtered_[l] != v) {
+      filtered_[l] = v;
+      filtered_changed_.push_back(l);
+    }
+  };
+  if (min_n <= 1) {
+    for (int64_t l : raw_flipped_) set(l, raw_[l]);
+    return;
+  }
+  const grid::GridGeometry3& g = params_.geometry;
+  const int64_t nx = g.size.x(), ny = g.size.y(), nz = g.size.z();
+  const Neighbours nb(g);
+  // Calls f(neighbour linear index) for the in-grid 26-neighbours of l.
+  const auto for_neighbours = [&](int64_t l, auto&& f) {
+    const int64_t x = l % nx, y = (l / nx) % ny, z = l / (nx * ny);
+    for (int k = 0; k < 26; ++k) {
+      const int64_t xx = x + nb.dx[k], yy = y + nb.dy[k], zz = z + nb.dz[k];
+      if (xx < 0 || yy < 0 || zz < 0 || xx >= nx || yy >= ny || zz >= nz) continue;
+      f(l + nb.dl[k]);
+    }
+  };
+  if (++epoch_ == 0) {  // wrapped: restart the stamps
+    done_stamp_.fill(0);
+    epoch_ = 1;
+  }
+  std::vector<int64_t>& comp = comp_;
+  std::vector<int64_t>& stack = stack_;
+  const auto classify = [&](int64_t seed) {
+    if (raw_[seed] == 0 || done_stamp_[seed] == epoch_) return;
+    if (++fill_epoch_ == 0) {
+      fill_stamp_.fill(0);
+      fill_epoch_ = 1;
+    }
+    // Bounded fill: the first min_n voxels of the seed's component (all of it when smaller).
+    comp.assign(1, seed);
+    fill_stamp_[seed] = fill_epoch_;
+    for (size_t head = 0; head < comp.size() && static_cast<int64_t>(comp.size()) < min_n; ++head) {
+      for_neighbours(comp[head], [&](int64_t m) {
+        if (static_cast<int64_t>(comp.size()) >= min_n) return;
+        if (raw_[m] == 0 || fill_stamp_[m] == fill_epoch_) return;
+        fill_stamp_[m] = fill_epoch_;
+        comp.push_back(m);
+      });
+    }
+    for (int64_t l : comp) done_stamp_[l] = epoch_;
+    if (static_cast<int64_t>(comp.size()) < min_n) {
+      for (int64_t l : comp) set(l, 0);  // the whole component, too small
+      return;
+    }
+    // Big: keep every not-yet-kept voxel connected to the visited ones through such voxels.
+    for (int64_t start : comp) {
+      if (filtered_[start] != 0) continue;
+      set(start, 1);
+      stack.assign(1, start);
+      while (!stack.empty()) {
+        const int64_t l = stack.back();
+        stack.pop_back();
+        for_neighbours(l, [&](int64_t m) {
+          if (raw_[m] == 0 || filtered_[m] != 0) return;
+          set(m, 1);
+          done_stamp_[m] = epoch_;
+          stack.push_back(m);
+        });
+      }
+    }
+  };
+  for (int64_t f : raw_flipped_) {
+    if (raw_[f] == 0) set(f, 0);
+  }
+  for (int64_t f : raw_flipped_) {
+    classify(f);
+    for_neighbours(f, classify);
+  }
+}
+
+void StaticMap::fields_full(StaticMapUpdateReport* rep) {
+  Stopwatch sw;
+  const grid::GridGeometry3& g = params_.geometry;
+  if (sdf_.empty()) sdf_ = grid::Grid<float, 3>(g, 0.0f);
+  {
+    const Box<3> all = whole<3>(g.size);
+    window_sdf(filtered_, all, all, g.voxel_size_m.x(), params_.sdf_truncation_m, &sdf_,
+               &window_scratch<3>());
+  }
+  rep->sdf_full = true;
+  rep->sdf_windows = 1;
+  rep->sdf_window_voxels = rep->sdf_written_voxels = sdf_.count();
+  rep->sdf_ms = sw.elapsed_ms();
+  sw.restart();
+  floor_occ_ = grid::collapse_height_band(filtered_, params_.floor_band);
+  if (floor_sdf_.empty()) floor_sdf_ = grid::Grid<float, 2>(floor_occ_.geometry(), 0.0f);
+  const Box<2> all2 = whole<2>(floor_occ_.size());
+  window_sdf(floor_occ_, all2, all2, g.voxel_size_m.x(), params_.floor_truncation_m, &floor_sdf_,
+             &window_scratch<2>());
+  rep->floor_full = true;
+  rep->floor_windows = 1;
+  rep->floor_window_cells = floor_sdf_.count();
+  rep->floor_ms = sw.elapsed_ms();
+}
+
+void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
+  Stopwatch sw;
+  const grid::GridGeometry3& g = params_.geometry;
+  const WindowStats s3 =
+      update_windows(filtered_, filtered_changed_, params_.sdf_truncation_m, params_.tile_voxels,
+                     params_.full_recompute_fraction, &sdf_, &window_scratch<3>());
+  rep->sdf_full = s3.full;
+  rep->sdf_windows = s3.windows;
+  rep->sdf_window_voxels = s3.window_voxels;
+  rep->sdf_written_voxels = s3.written;
+  rep->sdf_ms = sw.elapsed_ms();
+  sw.restart();
+  // Columns of changed voxels inside the band: re-collapse them.
+  floor_changed_.clear();
+  const int64_t plane = g.size.x() * g.size.y();
+  for (int64_t l : filtered_changed_) {
+    const int64_t z = l / plane;
+    if (z < band_z0_ || z > band_z1_) continue;
+    const int64_t c = l % plane;
+    uint8_t any = 0;
+    for (int64_t zz = band_z0_; zz <= band_z1_ && !any; ++zz) any = filtered_[zz * plane + c];
+    any = any != 0 ? 1 : 0;
+    if (floor_occ_[c] != any) {
+      floor_occ_[c] = any;
+      floor_changed_.push_back(c);
+    }
+  }
+  rep->floor_flips = static_cast<int64_t>(floor_changed_.size());
+  const WindowStats s2 =
+      update_windows(floor_occ_, floor_changed_, params_.floor_truncation_m, params_.tile_voxels,
+                     params_.full_recompute_fraction, &floor_sdf_, &window_scratch<2>());
+  rep->floor_full = s2.full;
+  rep->floor_windows = s2.windows;
+  rep->floor_window_cells = s2.window_voxels;
+  rep->floor_ms = sw.elapsed_ms();
+}
+
+distance::GridDistanceField3 StaticMap::sdf_field(distance::Outside outside) const {
+  return distance::GridDistanceField3(sdf_, outside);
+}
+
+distance::GridDistanceField2 StaticMap::floor_field(distance::Outside outside) const {
+  return distance::GridDistanceField2(floor_sdf_, outside);
+}
+
+}  // namespace rhap::perception
