@@ -34,8 +34,8 @@ struct Dims {
   double arm_y = 0.18, upper_arm = 0.29, forearm = 0.25, arm_r = 0.042, forearm_r = 0.036;
   double hand_r = 0.042, abduction_rad = 0.06, elbow_rest_rad = 0.15, elbow_swing_rad = 0.3;
   double neck_z0 = 1.43, neck_z1 = 1.53, neck_r = 0.05;
-  Vec3 head_c{0.01, 0.0, 1.635}, head_semi{0.10, 0.078, 0.115};  // 0.23 m tall
-  Vec3 hair_c{-0.014, 0.0, 1.657}, hair_semi{0.098, 0.083, 0.101};
+  Vec3 head_c{0.01, 0.0, 1.635}, head_semi{0.10, 0.078, 0.115};     // 0.23 m tall
+  Vec3 hair_c{-0.005, 0.0, 1.665}, hair_semi{0.105, 0.085, 0.095};  // covers the forehead
 };
 
 struct Pose {
