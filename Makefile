@@ -85,7 +85,8 @@ test: build
 test-asan: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRHAP_SANITIZE=ON -DRHAP_BUILD_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS) --target rhap_tests
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 $(ASAN)/tests/rhap_tests --gtest_brief=1
+	RHAP_MODEL_DIR=$(CURDIR)/$(BUILD)/models ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  $(ASAN)/tests/rhap_tests --gtest_brief=1
 
 # Installs the library and builds a consumer project against the exported rhap::rhap target.
 install-check: build
