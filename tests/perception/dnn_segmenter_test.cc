@@ -459,6 +459,14 @@ TEST(DnnSegmenterModels, FindsThePersonInTheDarknetPhoto) {
   EXPECT_GT(t.detector_ms, 0.0);
   EXPECT_GT(t.selfie_ms, 0.0);
   EXPECT_GE(t.total_ms, t.detector_ms + t.selfie_ms);
+  // The same masks from the boxes alone (a caller carrying boxes between detector runs).
+  const auto again = seg.segment_boxes(frame_from(rgb, 3.0f), boxes);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].mask.data, p.mask.data);
+  EXPECT_EQ(seg.last_timings().detector_ms, 0.0);
+  ScoredBox nan_box = boxes[0];
+  nan_box.x1 = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_ERROR_HAS(seg.segment_boxes(frame_from(rgb, 3.0f), {nan_box}), "non-finite");
 }
 
 // The calibration photos of docs/models.md: at the default threshold, the seven people on the

@@ -282,17 +282,34 @@ std::vector<float> DnnSegmenter::person_probability(const RgbImage& rgb) {
 
 std::vector<PersonMask> DnnSegmenter::segment(const RgbdFrame& frame) {
   validate(frame);
+  const Stopwatch total;
+  std::vector<ScoredBox> boxes = detect_people(frame.rgb, params_.score_threshold);
+  const double detector_ms = total.elapsed_ms();
+  std::vector<PersonMask> people = segment_boxes(frame, std::move(boxes));
+  timings_.detector_ms = detector_ms;
+  timings_.total_ms = total.elapsed_ms();
+  return people;
+}
+
+std::vector<PersonMask> DnnSegmenter::segment_boxes(const RgbdFrame& frame,
+                                                    std::vector<ScoredBox> boxes) {
+  validate(frame);
   timings_ = {};
   const Stopwatch total;
   Stopwatch watch;
-  std::vector<ScoredBox> boxes = detect_people(frame.rgb, params_.score_threshold);
+  for (const ScoredBox& b : boxes) {
+    check(std::isfinite(b.x0) && std::isfinite(b.y0) && std::isfinite(b.x1) &&
+              std::isfinite(b.y1) && std::isfinite(b.score),
+          "dnn segmenter: segment_boxes", "a box has a non-finite corner or score");
+  }
   boxes.erase(std::remove_if(boxes.begin(), boxes.end(),
                              [&](const ScoredBox& b) {
                                return b.y1 - b.y0 < params_.min_box_height_px || b.x1 <= b.x0;
                              }),
               boxes.end());
+  std::stable_sort(boxes.begin(), boxes.end(),
+                   [](const ScoredBox& a, const ScoredBox& b) { return a.score > b.score; });
   if (static_cast<int>(boxes.size()) > params_.max_people) boxes.resize(params_.max_people);
-  timings_.detector_ms = watch.elapsed_ms();
 
   std::vector<PersonMask> people;
   if (!boxes.empty()) {

@@ -74,6 +74,12 @@ class DnnSegmenter : public Segmenter {
   std::string name() const override { return "dnn"; }
   double default_score_threshold() const override { return kDnnPersonScoreThreshold; }
 
+  // The masks for given person boxes (frame pixels), without running the detector: the selfie
+  // model and the depth gate only. For a caller that runs the detector every N frames and carries
+  // the boxes in between. Boxes smaller than min_box_height_px are dropped, at most max_people
+  // kept. segment(frame) = segment_boxes(frame, detect_people(frame.rgb, score_threshold)).
+  std::vector<PersonMask> segment_boxes(const RgbdFrame& frame, std::vector<ScoredBox> boxes);
+
   // The detector alone: person boxes in frame pixels with score ≥ min_score, after NMS.
   std::vector<ScoredBox> detect_people(const RgbImage& rgb, double min_score);
   // The selfie probability per frame pixel, in [0, 1] (width × height, row-major).
