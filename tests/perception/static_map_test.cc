@@ -6,9 +6,11 @@
 #include <limits>
 
 #include "rhap/core/error.h"
+#include "rhap/core/parallel.h"
 #include "rhap/core/rng.h"
 #include "rhap/grid/connectivity.h"
 #include "rhap/grid/occupancy.h"
+#include "rhap/sim/rgbd_renderer.h"
 #include "support/box_scene_depth.h"
 #include "support/brute_force_edt.h"
 
@@ -335,6 +337,80 @@ TEST(StaticMap, IncrementalEqualsFullRecomputeOnFrames) {
     ASSERT_EQ(inc.floor_sdf_m().values(), full.floor_sdf_m().values()) << "frame " << f;
   }
   expect_consistent(inc);
+}
+
+// The map does not depend on the thread count (ray casting marks voxels in any order).
+TEST(StaticMap, SameMapForAnyThreadCount) {
+  const PinholeIntrinsics K = camera_160x120();
+  BoxScene scene;
+  scene.boxes = {Box3{Vec3(1.0, -1.9, 0.0), Vec3(1.3, 1.9, 1.4)},
+                 Box3{Vec3(0.2, 0.3, 0.0), Vec3(0.5, 0.6, 0.9)}};
+  std::vector<grid::Grid<float, 3>> sdfs;
+  std::vector<grid::Grid<float, 3>> log_odds;
+  for (int threads : {1, 2, 3}) {
+    ScopedThreads st(threads);
+    StaticMap map(small_params());
+    for (int f = 0; f < 3; ++f) {
+      const Isometry3 T = camera_pose_looking(Vec3(-1.5, -0.3 + 0.3 * f, 1.0), 0.1 * f, 0.3);
+      map.integrate(frame_of(K, render(scene, K, T), T));
+    }
+    sdfs.push_back(map.sdf_m());
+    log_odds.push_back(map.log_odds());
+  }
+  for (size_t i = 1; i < sdfs.size(); ++i) {
+    EXPECT_EQ(log_odds[i].values(), log_odds[0].values());
+    EXPECT_EQ(sdfs[i].values(), sdfs[0].values());
+  }
+}
+
+// Exact (not discretised) rays: the same guarantees.
+TEST(StaticMap, ExactRaysIncrementalEqualsFull) {
+  StaticMapParams p = small_params();
+  p.discretize_rays = false;
+  StaticMap map(p);
+  const PinholeIntrinsics K = camera_160x120();
+  const BoxScene scene{{Box3{Vec3(1.0, -1.9, 0.0), Vec3(1.3, 1.9, 1.4)}}, true};
+  for (int f = 0; f < 3; ++f) {
+    const Isometry3 T = camera_pose_looking(Vec3(-1.5, 0.2 * f, 1.0), -0.1 * f, 0.3);
+    const StaticMapUpdateReport r = map.integrate(frame_of(K, render(scene, K, T), T));
+    EXPECT_EQ(r.rays, r.cloud.obstacles + r.cloud.floor + r.cloud.beyond_max);
+    expect_consistent(map);
+  }
+  EXPECT_GT(occupied_in(map.occupancy(), Box3{Vec3(0.95, -1.9, 0.1), Vec3(1.1, 1.9, 1.4)}), 100);
+}
+
+// Frames of sim's renderer (Kinect-like noise, dropouts, a walking person masked by the truth
+// labels): the person leaves no voxel, the walls are mapped, the incremental fields stay exact.
+TEST(StaticMap, NoisyRenderedFramesWithAMaskedPerson) {
+  sim::RenderWorld world;
+  const sim::Material grey{sim::rgb255(150, 150, 150)};
+  world.add_box(Box3{Vec3(1.5, -1.9, 0.0), Vec3(1.8, 1.9, 1.5)}, grey);
+  world.add_box(Box3{Vec3(-1.9, 1.5, 0.0), Vec3(1.8, 1.8, 1.5)}, grey);
+  const PinholeIntrinsics K = camera_160x120();
+  StaticMap map(small_params()), unmasked(small_params());
+  for (int f = 0; f < 10; ++f) {
+    sim::RenderPerson person;
+    person.id = 0;
+    person.position_m = Vec2(0.6, -0.8 + 0.02 * f);  // slow: 0.2 m/s at 10 Hz
+    person.heading_rad = M_PI / 2;
+    person.speed_mps = 0.2;
+    person.gait_phase_rad = 0.15 * f;
+    const Isometry3 T = camera_pose_looking(Vec3(-1.2, 0.0, 1.0), 0.1, 0.25);
+    const RgbdFrame frame = sim::render(world, {person}, K, T, 0.1 * f, {}, 100 + f);
+    DepthImage masked = frame.depth_m;
+    for (size_t i = 0; i < masked.data.size(); ++i) {
+      if (frame.truth_instances.data[i] != 0) masked.data[i] = kNaN;
+    }
+    map.integrate(frame, masked);
+    unmasked.integrate(frame);
+  }
+  expect_consistent(map);
+  // Nothing occupied where the person walked (x ∈ [0.2, 1.0], y ∈ [-1.2, 0.5]); without the
+  // mask the person leaves voxels there.
+  const Box3 walked{Vec3(0.2, -1.2, 0.05), Vec3(1.0, 0.5, 2.0)};
+  EXPECT_EQ(occupied_in(map.occupancy(), walked), 0);
+  EXPECT_GT(occupied_in(unmasked.occupancy(), walked), 20);
+  EXPECT_GT(occupied_in(map.occupancy(), Box3{Vec3(1.4, -1.9, 0.1), Vec3(1.7, 1.4, 1.5)}), 200);
 }
 
 }  // namespace

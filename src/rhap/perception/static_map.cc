@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
@@ -428,6 +429,7 @@ void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
     std::vector<int64_t>& mine = touched_[tid];
     std::vector<RayEnd>& ends = ends_[tid];
     ends.clear();
+    std::unordered_set<uint64_t> seen;  // outside end voxels already given a ray
     // Sets `bit`; true when this call set it (first in this update).
     const auto mark = [&](int64_t l, uint8_t bit) {
       std::atomic_ref<uint8_t> m(marks[l]);
@@ -446,11 +448,25 @@ void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
       const Vec3 qe = (e_m - corner) / s;
       const int64_t ex = static_cast<int64_t>(std::floor(qe.x()));
       const int64_t ey = static_cast<int64_t>(std::floor(qe.y()));
-      const int64_t ez = static_cast<int64_t>(std::floor(qe.z()));
+      int64_t ez = static_cast<int64_t>(std::floor(qe.z()));
+      // A floor point just below the map's bottom (rounding, noise) ends in the bottom layer's
+      // voxel, which a clearing ray leaves untouched either way.
+      if (!is_hit && ez == -1) ez = 0;
       const bool inside = ex >= 0 && ey >= 0 && ez >= 0 && ex < nx && ey < ny && ez < nz;
       if (!inside) {
         if (is_hit) ++ends_outside;
-        ends.push_back({qe, false});
+        if (discretize) {
+          // One ray per distinct outside voxel too (per thread; a duplicate across threads only
+          // repeats idempotent misses). 21 bits per axis, offset so that negatives fit.
+          constexpr int64_t kOff = int64_t{1} << 20, kMask = (int64_t{1} << 21) - 1;
+          const uint64_t key =
+              static_cast<uint64_t>(((ex + kOff) & kMask) | (((ey + kOff) & kMask) << 21) |
+                                    (((ez + kOff) & kMask) << 42));
+          if (!seen.insert(key).second) continue;
+          ends.push_back({Vec3(ex + 0.5, ey + 0.5, ez + 0.5), false});
+        } else {
+          ends.push_back({qe, false});
+        }
         continue;
       }
       const int64_t l = ex + nx * (ey + ny * ez);
