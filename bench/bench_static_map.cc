@@ -5,10 +5,10 @@
 // (suites/map_suite.h) prints per-stage medians and the ratio.
 #include <benchmark/benchmark.h>
 
+#include "baselines/box_scene_depth.h"
 #include "rhap/core/rng.h"
 #include "rhap/grid/occupancy.h"
 #include "rhap/perception/static_map.h"
-#include "support/box_scene_depth.h"
 
 namespace {
 

@@ -3,12 +3,12 @@
 #include <iomanip>
 #include <sstream>
 
+#include "baselines/box_scene_depth.h"
 #include "rhap/core/parallel.h"
 #include "rhap/core/rng.h"
 #include "rhap/core/timer.h"
 #include "rhap/grid/occupancy.h"
 #include "rhap/perception/static_map.h"
-#include "support/box_scene_depth.h"
 
 namespace rhap::bench {
 namespace {

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "baselines/box_scene_depth.h"
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
 #include "rhap/core/rng.h"
 #include "rhap/grid/connectivity.h"
 #include "rhap/grid/occupancy.h"
 #include "rhap/sim/rgbd_renderer.h"
-#include "support/box_scene_depth.h"
 #include "support/brute_force_edt.h"
 
 namespace rhap::perception {
@@ -411,6 +411,31 @@ TEST(StaticMap, NoisyRenderedFramesWithAMaskedPerson) {
   EXPECT_EQ(occupied_in(map.occupancy(), walked), 0);
   EXPECT_GT(occupied_in(unmasked.occupancy(), walked), 20);
   EXPECT_GT(occupied_in(map.occupancy(), Box3{Vec3(1.4, -1.9, 0.1), Vec3(1.7, 1.4, 1.5)}), 200);
+}
+
+TEST(StaticMap, SharedFieldsAreSnapshots) {
+  StaticMap map(small_params());
+  const auto a = map.shared_sdf_field();
+  const auto fa = map.shared_floor_field();
+  EXPECT_EQ(a, map.shared_sdf_field());  // nothing changed: the same snapshot
+  const Vec3 p(0.5, 0.0, 0.6);
+  const double d_max = map.params().sdf_truncation_m;
+  EXPECT_NEAR(a->distance(p), d_max, 1e-6);  // an empty map reads d_max everywhere
+  const grid::GridGeometry3& g = map.geometry();
+  const std::vector<int64_t> hit{g.linear(g.index_of(p))};
+  for (int i = 0; i < 2; ++i) map.apply_observations(hit, {});  // one voxel: filtered away
+  EXPECT_EQ(a, map.shared_sdf_field());
+  std::vector<int64_t> block;
+  for (int dx = 0; dx < 2; ++dx)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dz = 0; dz < 2; ++dz) block.push_back(g.linear(g.index_of(p) + Vec3i(dx, dy, dz)));
+  for (int i = 0; i < 2; ++i) map.apply_observations(block, {});
+  const auto b = map.shared_sdf_field();
+  EXPECT_NE(a, b);
+  EXPECT_LT(b->distance(g.centre_m(g.index_of(p))), 0.0);  // at an occupied voxel centre
+  EXPECT_NEAR(a->distance(p), d_max, 1e-6);                // the old snapshot is unchanged
+  EXPECT_NE(fa, map.shared_floor_field());
+  EXPECT_NE(map.shared_sdf_field(distance::Outside::kFree)->outside(), b->outside());
 }
 
 }  // namespace

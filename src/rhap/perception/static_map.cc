@@ -696,6 +696,8 @@ void StaticMap::fields_full(StaticMapUpdateReport* rep) {
     window_sdf(filtered_, all, all, g.voxel_size_m.x(), params_.sdf_truncation_m, &sdf_,
                &window_scratch<3>());
   }
+  shared_sdf_.reset();
+  shared_floor_.reset();
   rep->sdf_full = true;
   rep->sdf_windows = 1;
   rep->sdf_window_voxels = rep->sdf_written_voxels = sdf_.count();
@@ -718,6 +720,7 @@ void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
   const WindowStats s3 =
       update_windows(filtered_, filtered_changed_, params_.sdf_truncation_m, params_.tile_voxels,
                      params_.full_recompute_fraction, &sdf_, &window_scratch<3>());
+  if (s3.windows > 0) shared_sdf_.reset();
   rep->sdf_full = s3.full;
   rep->sdf_windows = s3.windows;
   rep->sdf_window_voxels = s3.window_voxels;
@@ -743,6 +746,7 @@ void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
   const WindowStats s2 =
       update_windows(floor_occ_, floor_changed_, params_.floor_truncation_m, params_.tile_voxels,
                      params_.full_recompute_fraction, &floor_sdf_, &window_scratch<2>());
+  if (s2.windows > 0) shared_floor_.reset();
   rep->floor_full = s2.full;
   rep->floor_windows = s2.windows;
   rep->floor_window_cells = s2.window_voxels;
@@ -755,6 +759,22 @@ distance::GridDistanceField3 StaticMap::sdf_field(distance::Outside outside) con
 
 distance::GridDistanceField2 StaticMap::floor_field(distance::Outside outside) const {
   return distance::GridDistanceField2(floor_sdf_, outside);
+}
+
+std::shared_ptr<const distance::GridDistanceField3> StaticMap::shared_sdf_field(
+    distance::Outside outside) {
+  if (!shared_sdf_ || shared_sdf_->outside() != outside) {
+    shared_sdf_ = std::make_shared<const distance::GridDistanceField3>(sdf_, outside);
+  }
+  return shared_sdf_;
+}
+
+std::shared_ptr<const distance::GridDistanceField2> StaticMap::shared_floor_field(
+    distance::Outside outside) {
+  if (!shared_floor_ || shared_floor_->outside() != outside) {
+    shared_floor_ = std::make_shared<const distance::GridDistanceField2>(floor_sdf_, outside);
+  }
+  return shared_floor_;
 }
 
 }  // namespace rhap::perception

@@ -7,7 +7,8 @@
 // per frame), l clamped to [clamp_min, clamp_max]; occupied ⇔ l > log(t/(1 − t)), t = 0.75.
 // Filter: occupied components (26-connected) of fewer than min_component_voxels are dropped.
 // Fields: sdf(x) = clamp(s·(√d²_occ(x) − √d²_free(x)), −d_max, d_max) on the filtered grid (d² in
-// voxels², s the voxel size), and the same in 2-D on the grid collapsed over a height band.
+// voxels², s the voxel size), and the same in 2-D on the grid collapsed over a height band. An
+// empty map reads d_max everywhere (a full one −d_max), never ±inf.
 //
 // Incremental maintenance (what a frame costs is what changed):
 // - filter: only components touching a voxel whose thresholded state flipped are re-examined
@@ -20,6 +21,7 @@
 //   two); when the windows exceed full_recompute_fraction of the map, the whole map is recomputed.
 // The EDT runs in voxel units (exact integers) and is scaled afterwards, so the windowed and the
 // full computation give bit-identical fields.
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -144,11 +146,18 @@ class StaticMap {
   // A field over a copy of sdf_m() (8 MB for the default map).
   distance::GridDistanceField3 sdf_field(
       distance::Outside outside = distance::Outside::kRepel) const;
+  // The same, shared: copied once per change of the SDF (or of `outside`), then handed out again
+  // (for planners and composites, which hold fields by shared_ptr). Later updates never modify a
+  // field already handed out.
+  std::shared_ptr<const distance::GridDistanceField3> shared_sdf_field(
+      distance::Outside outside = distance::Outside::kRepel);
   // Filtered occupancy collapsed over floor_band, and its truncated 2-D SDF.
   const grid::OccupancyGrid2& floor_occupancy() const { return floor_occ_; }
   const grid::Grid<float, 2>& floor_sdf_m() const { return floor_sdf_; }
   distance::GridDistanceField2 floor_field(
       distance::Outside outside = distance::Outside::kFree) const;
+  std::shared_ptr<const distance::GridDistanceField2> shared_floor_field(
+      distance::Outside outside = distance::Outside::kFree);
 
  private:
   // Applies the marked voxels' updates, then the filter and fields.
@@ -187,6 +196,8 @@ class StaticMap {
   uint32_t fill_epoch_ = 0, epoch_ = 0;
   std::vector<int64_t> comp_, stack_;
   DepthCloud cloud_;
+  std::shared_ptr<const distance::GridDistanceField3> shared_sdf_;  // reset when sdf_ changes
+  std::shared_ptr<const distance::GridDistanceField2> shared_floor_;
 };
 
 }  // namespace rhap::perception
