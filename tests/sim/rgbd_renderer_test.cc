@@ -8,6 +8,7 @@
 #include "rhap/core/error.h"
 #include "rhap/io/scene.h"
 #include "rhap/perception/camera.h"
+#include "rhap/sim/walkers.h"
 
 namespace rhap::sim {
 namespace {
@@ -405,6 +406,52 @@ TEST(RenderPersonBody, GaitPhaseAdvancesOneCyclePerStride) {
   EXPECT_NEAR(advance_gait_phase(1.0, 1.4, 1.0), 1.0, 1e-12);
   EXPECT_NEAR(advance_gait_phase(0.0, 0.7, 1.0, 0.7), 0.0, 1e-12);
   EXPECT_THROW(advance_gait_phase(0.0, 1.0, 1.0, 0.0), Error);
+}
+
+TEST(RgbdRenderer, AntialiasingChangesOnlySilhouetteColours) {
+  const RenderWorld world = render_world_from_scene(room_scene());
+  const PinholeIntrinsics K = perception::xtion_640x480();
+  RenderParams plain = RenderParams::exact();
+  RenderParams aa = plain;
+  aa.rgb.antialias = true;
+  const auto a = render(world, some_people(), K, kCamera, 0.0, plain);
+  const auto b = render(world, some_people(), K, kCamera, 0.0, aa);
+  EXPECT_EQ(a.truth_instances.data, b.truth_instances.data);
+  int64_t changed = 0;
+  for (int v = 1; v + 1 < K.height; ++v)
+    for (int u = 1; u + 1 < K.width; ++u) {
+      ASSERT_EQ(a.depth_m.at(u, v), b.depth_m.at(u, v));
+      bool differs = false;
+      for (int c = 0; c < 3; ++c) differs |= a.rgb.at(u, v, c) != b.rgb.at(u, v, c);
+      changed += differs;
+    }
+  // Silhouettes only: a few per cent of the pixels.
+  EXPECT_GT(changed, 1000);
+  EXPECT_LT(changed, K.width * K.height / 10);
+}
+
+TEST(RenderPersonBody, AnimatorKeepsPhaseAndHeadingPerWalker) {
+  PeopleAnimator animator;
+  WalkerState w;
+  w.id = 7;
+  w.phase = WalkerState::Phase::kWalking;
+  w.position_m = Vec2(1.0, 2.0);
+  w.velocity_mps = Vec2(0.0, 1.4);
+  WalkerState waiting;
+  waiting.id = 8;  // not present: left out
+  auto people = animator.update({w, waiting}, 0.0);
+  ASSERT_EQ(people.size(), 1u);
+  EXPECT_EQ(people[0].id, 7);
+  EXPECT_NEAR(people[0].heading_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(people[0].gait_phase_rad, 0.0, 1e-12);
+  people = animator.update({w}, 0.25);  // a quarter stride at 1.4 m/s
+  EXPECT_NEAR(people[0].gait_phase_rad, M_PI / 2, 1e-9);
+  EXPECT_NEAR(people[0].speed_mps, 1.4, 1e-12);
+  w.velocity_mps = Vec2::Zero();  // stops: heading kept, standing pose
+  people = animator.update({w}, 0.5);
+  EXPECT_NEAR(people[0].heading_rad, M_PI / 2, 1e-12);
+  EXPECT_EQ(people[0].speed_mps, 0.0);
+  EXPECT_EQ(people[0].shirt.r, person_with_colours(7, Vec2::Zero()).shirt.r);
 }
 
 TEST(RenderWorldFromScene, BuildsWallsBoxesAndCylinders) {

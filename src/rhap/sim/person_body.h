@@ -42,8 +42,8 @@ struct BodyParams {
   double max_height_m = 1.99;        // taller people are refused (the cylinder is 2.0 m)
 };
 
-// Clothing and skin/hair colours varied by id (deterministic: a hash of the id picks from
-// palettes), everything else as given.
+// A person whose clothing, skin and hair colours, sleeves and height (in [1.62, 1.88] m) vary by
+// id (deterministic: a hash of the id picks from palettes); the pose is as given.
 RenderPerson person_with_colours(int id, const Vec2& position_m, double heading_rad = 0.0,
                                  double speed_mps = 0.0, double gait_phase_rad = 0.0);
 

@@ -27,8 +27,9 @@ uint64_t mix(uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
   return x ^ (x >> 31);
 }
-uint64_t key(uint64_t seed, uint64_t pixel, uint64_t stream) {
-  return mix(mix(seed ^ 0x5851f42d4c957f2dull) ^ (pixel * 16 + stream));
+// Hash of (frame seed, pixel, stream); frame_key = mix(seed ^ constant), computed once per frame.
+inline uint64_t key(uint64_t frame_key, uint64_t pixel, uint64_t stream) {
+  return mix(frame_key ^ (pixel * 16 + stream));
 }
 double uniform01(uint64_t h) { return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53; }
 // Near-normal for the depth noise: the sum of twelve 16-bit uniforms minus 6 (Irwin–Hall n = 12:
@@ -41,17 +42,21 @@ double normal12(uint64_t h) {
   }
   return static_cast<double>(sum) * (1.0 / 65536.0) - 6.0 + 6.0 / 65536.0;
 }
+// acos(x) for x in [0, 1] within 7e-5 rad (Abramowitz & Stegun 4.4.45): for the noise model only.
+inline double acos_01(double x) {
+  return std::sqrt(1.0 - x) * (1.5707288 + x * (-0.2121144 + x * (0.0742610 - 0.0187293 * x)));
+}
 // floor() without a libm call (|x| < 2⁶²).
 inline double fast_floor(double x) {
   const double t = static_cast<double>(static_cast<int64_t>(x));
   return t > x ? t - 1.0 : t;
 }
-// Cheap near-normal for pixel colour noise: the sum of four 16-bit uniforms of one hash, scaled to
-// unit variance (Irwin–Hall, |x| ≤ √12).
-float quick_normal(uint64_t h) {
-  const uint32_t s = static_cast<uint32_t>(h & 0xffff) + static_cast<uint32_t>((h >> 16) & 0xffff) +
-                     static_cast<uint32_t>((h >> 32) & 0xffff) + static_cast<uint32_t>(h >> 48);
-  return (static_cast<float>(s) * (1.0f / 65536.0f) - 2.0f) * 1.7320508f;
+// Cheap zero-mean, unit-variance noise for pixel colours: channel c of one hash is the sum of two
+// 10-bit uniforms (a triangular distribution, |x| ≤ √6).
+inline float colour_noise(uint64_t h, int c) {
+  const uint32_t bits = static_cast<uint32_t>(h >> (20 * c));
+  const float s = static_cast<float>(bits & 0x3ff) + static_cast<float>((bits >> 10) & 0x3ff);
+  return (s * (1.0f / 1024.0f) - (1023.0f / 1024.0f)) * 2.4494897f;
 }
 
 // ---------------------------------------------------------------- solids in the optical frame
@@ -61,16 +66,19 @@ enum class Kind : uint8_t { kBox, kCylinder, kCapsule, kEllipsoid };
 struct Prim {
   Kind kind;
   int solid;
-  double z_min;       // nearest optical z of the (clipped) bounding box
-  Eigen::Matrix3d M;  // box: Rᵀ; ellipsoid: diag(1/s)·Rᵀ
-  Vec3 o;             // box / ellipsoid: the origin in the local frame; cylinder: o⊥
-  Vec3 a;             // cylinder / capsule: unit axis
-  Vec3 p0, p1;        // capsule ends; cylinder base centre
-  double h = 0.0;     // box: unused; cylinder / capsule: length along the axis
-  double r = 0.0;     // radius
+  uint16_t label;            // the solid's truth label
+  const Material* material;  // the solid's material
+  double z_min;              // nearest optical z of the (clipped) bounding box
+  Eigen::Matrix3d M;         // box: Rᵀ; ellipsoid: diag(1/s)·Rᵀ
+  Vec3 o;                    // box / ellipsoid: the origin in the local frame; cylinder: o⊥
+  Vec3 a;                    // cylinder / capsule: unit axis
+  Vec3 p0, p1;               // capsule ends; cylinder base centre
+  double h = 0.0;            // box: unused; cylinder / capsule: length along the axis
+  double r = 0.0;            // radius
   double c = 0.0;  // precomputed constant term (cylinder: ‖o⊥‖² − r², ellipsoid ‖o‖² − 1)
-  double oa = 0.0;  // cylinder / capsule: −p0·a (origin's axial coordinate)
-  Vec3 half;        // box half extents
+  double oa = 0.0;             // cylinder / capsule: −p0·a (origin's axial coordinate)
+  Vec3 half;                   // box half extents
+  Vec3 normal_o, normal_half;  // box: o and half of the whole box a piece was cut from (normals)
 };
 
 struct Obb {
@@ -174,6 +182,8 @@ Prim make_prim(const Shape& shape, int solid, const Isometry3& cam_T_map) {
           p.M = R.transpose();
           p.o = -(p.M * c);
           p.half = s.half_extents_m;
+          p.normal_o = p.o;
+          p.normal_half = p.half;
         } else if constexpr (std::is_same_v<T, VerticalCylinder>) {
           p.kind = Kind::kCylinder;
           p.a = Rc.col(2);
@@ -294,11 +304,11 @@ inline double intersect(const Prim& p, const Vec3& d, double dd, double near) {
 Vec3 normal_at(const Prim& p, const Vec3& x) {
   switch (p.kind) {
     case Kind::kBox: {
-      const Vec3 q = p.M * x + p.o;
+      const Vec3 q = p.M * x + p.normal_o;
       int axis = 0;
       double best = -kInf;
       for (int i = 0; i < 3; ++i) {
-        const double f = p.half[i] > 0.0 ? std::abs(q[i]) / p.half[i] : kInf;
+        const double f = p.normal_half[i] > 0.0 ? std::abs(q[i]) / p.normal_half[i] : kInf;
         if (f > best) best = f, axis = i;
       }
       return (q[axis] >= 0.0 ? 1.0 : -1.0) * p.M.row(axis).transpose();
@@ -326,9 +336,10 @@ Vec3 normal_at(const Prim& p, const Vec3& x) {
 
 // Fraction of [a, b] covered by stripes of width g centred on multiples of the period.
 double stripe_coverage(double a, double b, double period, double g) {
+  const double inv_period = 1.0 / period;
   auto F = [&](double x) {
     const double y = x + 0.5 * g;
-    const double k = fast_floor(y / period);
+    const double k = fast_floor(y * inv_period);
     return k * g + std::min(y - k * period, g);
   };
   return std::clamp((F(b) - F(a)) / (b - a), 0.0, 1.0);
@@ -393,7 +404,7 @@ Shaded shade(const Scene& sc, const RgbParams& rp, const PinholeIntrinsics& K, c
   } else {
     const Prim& p = sc.prims[hit.prim];
     n = normal_at(p, x);
-    m = &sc.solid(p.solid).material;
+    m = p.material;
   }
   const Vec3 dn = d.normalized();
   double cn = n.dot(dn);
@@ -510,17 +521,50 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
   const int n_tiles = sc.tiles_x * tiles_y;
   const int n_solids = static_cast<int>(world.solids.size() + people_solids.size());
   std::vector<Rect> rects;
-  for (int i = 0; i < n_solids; ++i) {
-    const Shape& shape = sc.solid(i).shape;
-    Obb box = bounding_box(shape);
-    Obb box_cam{cam_T_map * box.c, cam_T_map.linear() * box.R, box.h};
+  auto add_prim = [&](const Shape& shape, int i, const Prim* whole) {
+    const Obb box = bounding_box(shape);
+    const Obb box_cam{cam_T_map * box.c, cam_T_map.linear() * box.R, box.h};
     Rect r;
     double z_min;
-    if (!project_box(box_cam, K, near, &r, &z_min)) continue;
+    if (!project_box(box_cam, K, near, &r, &z_min)) return;
     Prim p = make_prim(shape, i, cam_T_map);
+    if (whole) p.normal_o = whole->normal_o, p.normal_half = whole->normal_half;
+    p.label = sc.solid(i).label;
+    p.material = &sc.solid(i).material;
     p.z_min = z_min;
     sc.prims.push_back(p);
     rects.push_back(r);
+  };
+  for (int i = 0; i < n_solids; ++i) {
+    const Shape& shape = sc.solid(i).shape;
+    const auto* box = std::get_if<OrientedBox>(&shape);
+    // Long boxes (walls) are cut into pieces of at most kPieceM along their long sides, so that
+    // each piece's screen rectangle and nearest depth are tight (the union is the same solid;
+    // normals come from the whole box, so the cuts leave no trace).
+    constexpr double kPieceM = 1.5;
+    int n[3] = {1, 1, 1};
+    if (box)
+      for (int a = 0; a < 3; ++a)
+        n[a] =
+            std::clamp(static_cast<int>(std::ceil(2.0 * box->half_extents_m[a] / kPieceM)), 1, 32);
+    if (n[0] * n[1] * n[2] == 1) {
+      add_prim(shape, i, nullptr);
+      continue;
+    }
+    const Prim whole = make_prim(shape, i, cam_T_map);
+    for (int a = 0; a < n[0]; ++a)
+      for (int b = 0; b < n[1]; ++b)
+        for (int c = 0; c < n[2]; ++c) {
+          OrientedBox piece = *box;
+          const int idx[3] = {a, b, c};
+          Vec3 offset;
+          for (int k = 0; k < 3; ++k) {
+            piece.half_extents_m[k] = box->half_extents_m[k] / n[k];
+            offset[k] = -box->half_extents_m[k] + (2 * idx[k] + 1) * piece.half_extents_m[k];
+          }
+          piece.centre_m = box->centre_m + box->map_R_box * offset;
+          add_prim(piece, i, &whole);
+        }
   }
   std::vector<int> order(sc.prims.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
@@ -559,13 +603,18 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
   int* const prim_of = prim_buffer.data();
   const RgbParams& rp = params.rgb;
   const Vec3 light_cam = map_T_camera.linear().transpose() * rp.key_light_direction.normalized();
-  auto ray = [&](double u, double v) { return Vec3((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0); };
+  const double inv_fx = 1.0 / K.fx, inv_fy = 1.0 / K.fy;
+  auto ray = [&](double u, double v) {
+    return Vec3((u - K.cx) * inv_fx, (v - K.cy) * inv_fy, 1.0);
+  };
   const float sigma_rgb = static_cast<float>(rp.noise_sigma);
+  const uint64_t frame_key = mix(seed ^ 0x5851f42d4c957f2dull);
   auto put_rgb = [&](size_t i, const Shaded& c) {
     const float x[3] = {c.r, c.g, c.b};
+    const uint64_t h = sigma_rgb > 0.f ? key(frame_key, i, 1) : 0;
     for (int ch = 0; ch < 3; ++ch) {
       float y = 255.0f * x[ch] + 0.5f;
-      if (sigma_rgb > 0.f) y += sigma_rgb * quick_normal(key(seed, i, 1 + ch));
+      if (sigma_rgb > 0.f) y += sigma_rgb * colour_noise(h, ch);
       frame.rgb.data[3 * i + ch] = static_cast<uint8_t>(std::clamp(y, 0.0f, 255.0f));
     }
   };
@@ -588,12 +637,13 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
         z_exact[i] = z;
         if (exact_depth) depth_out[i] = z;
         cos_inc[i] = static_cast<float>(ci);
-        prim_of[i] = hit.prim;
-        labels_out[i] = hit.prim >= 0 ? sc.solid(sc.prims[hit.prim].solid).label : 0;
+        prim_of[i] = hit.prim >= 0 ? sc.prims[hit.prim].solid : hit.prim;  // solid, for AA
+        labels_out[i] = hit.prim >= 0 ? sc.prims[hit.prim].label : 0;
       }
   }
 
-  // Silhouette pixels (a 4-neighbour sees another solid): the mean of 4 sub-pixel rays.
+  // Silhouette pixels (a 4-neighbour sees another solid, not just another piece of the same
+  // wall): the mean of 4 sub-pixel rays.
   if (rp.antialias) {
 #pragma omp parallel for schedule(dynamic, 4)
     for (int v = 0; v < H; ++v)
@@ -637,7 +687,7 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
         const float zn = z_exact[static_cast<size_t>(vv) * W + uu];
         edge = !std::isfinite(zn) || std::abs(zn - z) > dp.edge_jump_m;
       }
-      const uint64_t h = key(seed, i, 5);
+      const uint64_t h = key(frame_key, i, 5);
       const double u_edge = static_cast<double>(h >> 32) * 0x1.0p-32;
       const double u_random = static_cast<double>(h & 0xffffffffull) * 0x1.0p-32;
       if (edge && u_edge < dp.edge_dropout_probability) continue;
@@ -645,11 +695,11 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
       const double dz = z - dp.sigma_offset_m;
       double sigma = dp.sigma_base_m + dp.sigma_quadratic_per_m * dz * dz;
       if (dp.sigma_angle_m > 0.0 && cos_theta < 0.99) {  // (below 8° the term is < 1e-6 m)
-        const double theta = std::acos(cos_theta);
+        const double theta = acos_01(cos_theta);
         const double graze = M_PI / 2 - theta;
         sigma += dp.sigma_angle_m * theta * theta / (std::sqrt(z) * std::max(graze * graze, 1e-6));
       }
-      double zn = z + sigma * normal12(key(seed, i, 4));
+      double zn = z + sigma * normal12(key(frame_key, i, 4));
       if (dp.quantise && zn > 0.0) {
         const double disp =
             static_cast<double>(static_cast<int64_t>(fb / zn / dp.disparity_step_px + 0.5)) *

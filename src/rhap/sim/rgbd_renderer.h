@@ -5,16 +5,18 @@
 // z itself (not the ray length). Solids are culled per 16×16 tile by their projected bounding
 // boxes (near-plane clipped) and tested in order of their nearest depth, stopping once the best
 // hit is nearer than the next solid can be.
-// RGB: albedo·(ambient + key·max(0, n·l) + fill·(n·v)) + pixel noise (v towards the camera); pixels
-// on a silhouette (a neighbour hits another solid) get the mean of 4 sub-pixel rays when
-// antialiasing. Depth noise (Kinect v1 / Xtion-like, Nguyen, Izadi & Lovell 2012, "Modeling Kinect
-// sensor noise for improved 3D reconstruction and tracking"): z̃ = z + σ_z·n with
+// RGB: albedo·(ambient + key·max(0, n·l) + fill·(n·v)) + noise, v towards the camera (noise:
+// triangular, σ = noise_sigma); silhouette pixels (a 4-neighbour hits another solid) get the mean
+// of 4 sub-pixel rays when antialiasing.
+// Depth noise, Kinect v1 / Xtion-like (Nguyen, Izadi & Lovell 2012, "Modeling Kinect sensor
+// noise for improved 3D reconstruction and tracking"): z̃ = z + σ_z·n, n ~ N(0, 1) drawn as
+// Irwin–Hall (12 uniforms − 6), with
 //   σ_z(z, θ) = a + b·(z − z₀)² + c·θ² / (√z·(π/2 − θ)²),  a = 1.2 mm, b = 1.9 mm/m², z₀ = 0.4 m,
-//   c = 0.1 mm·√m (θ: angle between ray and surface normal; σ(2 m) ≈ 6.1 mm, σ(4 m) ≈ 25.8 mm),
-// n ~ N(0, 1) drawn as Irwin–Hall (12 uniforms − 6), then optionally disparity
-// quantisation d = f_d·B/z rounded to 1/8 px (f_d = 580 px, B = 7.5 cm: Δz ≈ 2.9 mm·z²/m²);
-// NaN outside [min_range, max_range], beyond the incidence limit, at depth edges (a 4-neighbour
-// differs by > edge_jump_m or has no return) with a probability, and at random.
+//   c = 0.1 mm·√m (θ: angle between ray and surface normal; σ(2 m) ≈ 6.1 mm, σ(4 m) ≈ 25.8 mm);
+// then optionally disparity quantisation d = f_d·B/z rounded to 1/8 px (f_d = 580 px,
+// B = 7.5 cm: Δz ≈ 2.9 mm·z²/m²); NaN outside [min_range, max_range], beyond the incidence
+// limit, at depth edges (a 4-neighbour differs by > edge_jump_m or has no return) with a
+// probability, and at random.
 // Noise is a hash of (seed, pixel, channel): identical for a seed, independent of thread count;
 // callers vary the seed per frame.
 #include <cstdint>
@@ -53,7 +55,7 @@ struct RgbParams {
   double fill_intensity = 0.35;               // Lambertian fill light at the camera (n·view)
   double ambient = 0.3;                       // uniform ambient term
   Colour background = rgb255(205, 205, 210);  // pixels that hit nothing (a bright ceiling)
-  double noise_sigma = 2.0;  // per-channel Gaussian noise, in 0–255 levels (0 = none)
+  double noise_sigma = 2.0;  // per-channel noise σ (triangular), in 0–255 levels (0 = none)
   bool antialias = true;     // 4 sub-pixel rays on silhouette pixels (RGB only)
   void validate() const;
 };
