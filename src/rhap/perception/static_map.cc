@@ -536,15 +536,36 @@ void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
             t_delta[a] = std::numeric_limits<double>::infinity();
           }
         }
+        // Scalar state (no array indexed by the axis: it stays in registers); the linear index
+        // moves with the voxel. Same comparisons as the textbook loop (ties go to the later axis).
+        const int64_t end_l = end_inside ? end[0] + nx * (end[1] + ny * end[2]) : -1;
+        int64_t l = idx[0] + nx * (idx[1] + ny * idx[2]);
+        int64_t ix = idx[0], iy = idx[1], iz = idx[2];
+        double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+        const int64_t sx = step[0], sy = step[1], sz = step[2];
+        const int64_t lx = sx, ly = sy * nx, lz = sz * nx * ny;
         for (int64_t k = 0; k <= guard; ++k) {
-          if (end_inside && idx[0] == end[0] && idx[1] == end[1] && idx[2] == end[2]) break;
-          mark(idx[0] + nx * (idx[1] + ny * idx[2]), kMiss);
-          const int a =
-              t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-          if (t_max[a] > t1) break;
-          idx[a] += step[a];
-          if (idx[a] < 0 || idx[a] >= (a == 0 ? nx : a == 1 ? ny : nz)) break;
-          t_max[a] += t_delta[a];
+          if (l == end_l) break;
+          mark(l, kMiss);
+          if (tx < ty && tx < tz) {
+            if (tx > t1) break;
+            ix += sx;
+            if (static_cast<uint64_t>(ix) >= static_cast<uint64_t>(nx)) break;
+            l += lx;
+            tx += t_delta[0];
+          } else if (!(tx < ty) && ty < tz) {
+            if (ty > t1) break;
+            iy += sy;
+            if (static_cast<uint64_t>(iy) >= static_cast<uint64_t>(ny)) break;
+            l += ly;
+            ty += t_delta[1];
+          } else {
+            if (tz > t1) break;
+            iz += sz;
+            if (static_cast<uint64_t>(iz) >= static_cast<uint64_t>(nz)) break;
+            l += lz;
+            tz += t_delta[2];
+          }
         }
       }
     }
