@@ -16,6 +16,7 @@
 #include "rhap/core/parallel.h"
 #include "rhap/core/timer.h"
 #include "rhap/io/scenario.h"
+#include "rhap/perception/segmenter.h"
 #include "rhap/sim/episode.h"
 
 namespace rhap::cli {
@@ -33,6 +34,10 @@ struct SimOptions {
   int jobs = 0;  // 0 = all cores
   bool json = false;
   bool people_ignore_robot = false;
+  std::string sensing = "oracle";  // rgbd: run oracle and rgbd sensing side by side
+  std::string backend = "truth";
+  int detect_every = 1;
+  double camera_hz = 10.0;
   std::string html;
   std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
 };
@@ -48,7 +53,9 @@ std::string resolve(const std::string& name, const std::string& dir) {
 }
 
 struct Summary {
-  std::string scenario, method;
+  std::string scenario, method, sensing;
+  int camera_frames = 0, person_frames_visible = 0, person_frames_reported = 0;
+  std::vector<double> perception_ms;
   int runs = 0, runs_with_collision = 0, collisions = 0, goal_reached = 0;
   std::vector<double> time_to_goal, person_clearance, obstacle_clearance, path, cycle_med,
       cycle_p99;
@@ -64,24 +71,30 @@ double maximum(const std::vector<double>& v) {
 }
 
 nlohmann::json row_json(const Summary& s) {
-  return {{"scenario", s.scenario},
-          {"method", s.method},
-          {"runs", s.runs},
-          {"collisions", s.collisions},
-          {"runs_with_collision", s.runs_with_collision},
-          {"goal_reached", s.goal_reached},
-          {"goal_reached_fraction", s.runs ? static_cast<double>(s.goal_reached) / s.runs : 0.0},
-          {"time_to_goal_median_s", med(s.time_to_goal)},
-          {"min_person_clearance_m", minimum(s.person_clearance)},
-          {"median_min_person_clearance_m", med(s.person_clearance)},
-          {"min_obstacle_clearance_m", minimum(s.obstacle_clearance)},
-          {"path_length_median_m", med(s.path)},
-          {"replans", s.replans},
-          {"recoveries", s.recoveries},
-          {"stops", s.stops},
-          {"budget_misses", s.budget_misses},
-          {"cycle_median_ms", med(s.cycle_med)},
-          {"cycle_p99_ms", maximum(s.cycle_p99)}};
+  return {
+      {"scenario", s.scenario},
+      {"method", s.method},
+      {"sensing", s.sensing},
+      {"camera_frames", s.camera_frames},
+      {"visible_people_reported_fraction",
+       s.person_frames_visible ? double(s.person_frames_reported) / s.person_frames_visible : NAN},
+      {"perception_median_ms", med(s.perception_ms)},
+      {"runs", s.runs},
+      {"collisions", s.collisions},
+      {"runs_with_collision", s.runs_with_collision},
+      {"goal_reached", s.goal_reached},
+      {"goal_reached_fraction", s.runs ? static_cast<double>(s.goal_reached) / s.runs : 0.0},
+      {"time_to_goal_median_s", med(s.time_to_goal)},
+      {"min_person_clearance_m", minimum(s.person_clearance)},
+      {"median_min_person_clearance_m", med(s.person_clearance)},
+      {"min_obstacle_clearance_m", minimum(s.obstacle_clearance)},
+      {"path_length_median_m", med(s.path)},
+      {"replans", s.replans},
+      {"recoveries", s.recoveries},
+      {"stops", s.stops},
+      {"budget_misses", s.budget_misses},
+      {"cycle_median_ms", med(s.cycle_med)},
+      {"cycle_p99_ms", maximum(s.cycle_p99)}};
 }
 
 int run_sim(const SimOptions& o) {
@@ -100,7 +113,6 @@ int run_sim(const SimOptions& o) {
   for (const auto& n : names) scenarios.push_back(io::read_scenario(resolve(n, o.scenario_dir)));
   std::vector<Summary> rows;
   std::vector<sim::EpisodeResult> recorded;
-  const int total = static_cast<int>(scenarios.size() * modes.size()) * o.seeds;
   int done = 0;
   Stopwatch clock;
   // Every (scenario, method, seed) run is independent: run them on `jobs` threads, then
@@ -108,12 +120,18 @@ int run_sim(const SimOptions& o) {
   struct Task {
     size_t scenario;
     pipeline::PredictionMode mode;
+    sim::Sensing sensing;
     int k;
   };
+  std::vector<sim::Sensing> sensings = {sim::parse_sensing(o.sensing)};
+  if (sensings[0] == sim::Sensing::kRgbd) sensings = {sim::Sensing::kOracle, sim::Sensing::kRgbd};
+  if (sensings.size() > 1) perception::make_segmenter(o.backend);  // fail early, clearly
   std::vector<Task> tasks;
   for (size_t i = 0; i < scenarios.size(); ++i)
     for (pipeline::PredictionMode mode : modes)
-      for (int k = 0; k < o.seeds; ++k) tasks.push_back({i, mode, k});
+      for (sim::Sensing sensing : sensings)
+        for (int k = 0; k < o.seeds; ++k) tasks.push_back({i, mode, sensing, k});
+  const int total = static_cast<int>(tasks.size());
   std::vector<sim::EpisodeResult> results(tasks.size());
   std::atomic<size_t> next{0};
   std::mutex report;
@@ -124,6 +142,10 @@ int run_sim(const SimOptions& o) {
       sim::EpisodeParams ep;
       ep.record = !o.html.empty() && task.k == 0;
       ep.people_give_way = !o.people_ignore_robot;
+      ep.sensing = task.sensing;
+      ep.backend = o.backend;
+      ep.detect_every = o.detect_every;
+      ep.camera_hz = o.camera_hz;
       try {
         results[t] = sim::run_episode(scenarios[task.scenario], task.mode,
                                       static_cast<uint64_t>(o.first_seed + task.k), ep);
@@ -137,7 +159,7 @@ int run_sim(const SimOptions& o) {
       const sim::EpisodeResult& r = results[t];
       ++done;
       std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "
-                << r.method << ", seed " << r.seed << ": "
+                << r.method << ", " << sim::to_string(task.sensing) << ", seed " << r.seed << ": "
                 << (r.metrics.collisions ? "COLLISION" : "no collision") << ", "
                 << (r.metrics.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
     }
@@ -152,10 +174,13 @@ int run_sim(const SimOptions& o) {
   if (failure) std::rethrow_exception(failure);
   for (size_t t = 0; t < tasks.size(); ++t) {
     sim::EpisodeResult& r = results[t];
-    if (rows.empty() || rows.back().scenario != r.scenario || rows.back().method != r.method) {
+    const std::string sensing = sim::to_string(tasks[t].sensing);
+    if (rows.empty() || rows.back().scenario != r.scenario || rows.back().method != r.method ||
+        rows.back().sensing != sensing) {
       rows.emplace_back();
       rows.back().scenario = r.scenario;
       rows.back().method = r.method;
+      rows.back().sensing = sensing;
     }
     Summary& s = rows.back();
     const sim::EpisodeMetrics& m = r.metrics;
@@ -174,6 +199,10 @@ int run_sim(const SimOptions& o) {
     s.recoveries += m.recoveries;
     s.stops += m.stops;
     s.budget_misses += m.budget_misses;
+    s.camera_frames += m.camera_frames;
+    s.person_frames_visible += m.person_frames_visible;
+    s.person_frames_reported += m.person_frames_reported;
+    if (m.camera_frames) s.perception_ms.push_back(m.perception_median_ms);
     if (!r.frames.empty()) recorded.push_back(std::move(r));
   }
   std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
@@ -189,20 +218,26 @@ int run_sim(const SimOptions& o) {
         current = s.scenario;
         std::printf("\n%s (%d seeds)\n", current.c_str(), o.seeds);
         std::printf(
-            "  method  collisions (runs)  goal   t_goal s  min clear person m (median)  "
+            "  method  sensing  collisions (runs)  goal   t_goal s  min clear person m (median)  "
             "min clear obst m  path m  replans  recov  stops  cycle ms med / p99\n");
       }
       const nlohmann::json r = row_json(s);
       std::printf(
-          "  %-6s  %4d (%2d/%2d)        %3.0f%%  %7.1f   %7.2f (%5.2f)               "
+          "  %-6s  %-7s  %4d (%2d/%2d)        %3.0f%%  %7.1f   %7.2f (%5.2f)               "
           "%6.2f        %6.2f  %7d  %5d  %5d  %6.2f / %6.2f\n",
-          s.method.c_str(), s.collisions, s.runs_with_collision, s.runs,
+          s.method.c_str(), s.sensing.c_str(), s.collisions, s.runs_with_collision, s.runs,
           100.0 * r["goal_reached_fraction"].get<double>(),
           r["time_to_goal_median_s"].get<double>(), r["min_person_clearance_m"].get<double>(),
           r["median_min_person_clearance_m"].get<double>(),
           r["min_obstacle_clearance_m"].get<double>(), r["path_length_median_m"].get<double>(),
           s.replans, s.recoveries, s.stops, r["cycle_median_ms"].get<double>(),
           r["cycle_p99_ms"].get<double>());
+      if (s.camera_frames)
+        std::printf(
+            "          rgbd: %d camera frames, visible people reported %.1f%%, "
+            "perception %.1f ms median\n",
+            s.camera_frames, 100.0 * r["visible_people_reported_fraction"].get<double>(),
+            r["perception_median_ms"].get<double>());
     }
   }
   if (!o.html.empty()) {
@@ -234,6 +269,16 @@ Command add_sim(CLI::App& root) {
   app->add_flag("--people-ignore-robot", o->people_ignore_robot,
                 "people walk as if the robot were not there (default: they give way at close "
                 "range)");
+  app->add_option("--sensing", o->sensing,
+                  "oracle (true positions + noise), or rgbd: rendered head-camera frames → "
+                  "segmentation → tracks, run side by side with oracle")
+      ->capture_default_str();
+  app->add_option("--backend", o->backend, "rgbd segmentation back-end: truth, dnn or hog")
+      ->capture_default_str();
+  app->add_option("--detect-every", o->detect_every, "rgbd: segment every N-th camera frame")
+      ->capture_default_str();
+  app->add_option("--camera-hz", o->camera_hz, "rgbd: camera frames per second")
+      ->capture_default_str();
   app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");
   app->add_option("--html", o->html, "write a self-contained replay of seed 0 of each run");
   return {app, [o] { return run_sim(*o); }};

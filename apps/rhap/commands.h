@@ -24,5 +24,6 @@ Command add_predict(CLI::App& root);
 Command add_dataset(CLI::App& root);
 Command add_goals(CLI::App& root);
 Command add_sim(CLI::App& root);
+Command add_perceive(CLI::App& root);
 
 }  // namespace rhap::cli

@@ -101,5 +101,25 @@ TEST(Episode, RhapReachesTheGoalWithoutCollisionInChangeOfPlaces) {
   EXPECT_DOUBLE_EQ(again.metrics.path_length_m, r.metrics.path_length_m);
 }
 
+TEST(Episode, RgbdSensingFromRenderedFramesReachesTheGoalWithoutCollision) {
+  // The closed loop from camera frames: HSR head camera → truth masks → positions → tracks.
+  const io::Scenario s = io::read_scenario(kScenarios + "change_of_places.yaml");
+  EpisodeParams p;
+  p.sensing = Sensing::kRgbd;
+  p.backend = "truth";
+  p.camera_hz = 5.0;
+  const EpisodeResult r = run_episode(s, pipeline::PredictionMode::kRhap, 1, p);
+  EXPECT_TRUE(r.metrics.goal_reached);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_GT(r.metrics.camera_frames, 50);
+  // The person was in view for a while and was reported in most of those frames.
+  EXPECT_GT(r.metrics.person_frames_visible, 10);
+  EXPECT_GE(r.metrics.person_frames_reported, 0.8 * r.metrics.person_frames_visible);
+  EXPECT_EQ(parse_sensing("rgbd"), Sensing::kRgbd);
+  EXPECT_THROW(parse_sensing("lidar"), Error);
+  p.backend = "sonar";
+  EXPECT_THROW(run_episode(s, pipeline::PredictionMode::kRhap, 1, p), Error);
+}
+
 }  // namespace
 }  // namespace rhap::sim

@@ -33,8 +33,8 @@ void validate(const RgbdFrame& f, const FrameCheck& c) {
               ", the frame " + size_text(W, H));
   for (size_t i = 0; i < f.depth_m.data.size(); ++i) {
     const float d = f.depth_m.data[i];
-    if (std::isnan(d)) continue;
-    check(d >= 0.0f && std::isfinite(d), where,
+    if (std::isnan(d) || (d >= 0.0f && std::isfinite(d))) continue;
+    check(false, where,
           "depth at pixel (" + std::to_string(i % W) + ", " + std::to_string(i / W) + ") is " +
               format_number(d) + " m; allowed: ≥ 0 m, or NaN/0 for no return");
   }

@@ -12,7 +12,9 @@
 #include "rhap/distance/primitives.h"
 #include "rhap/gp/se2.h"
 #include "rhap/grid/collapse.h"
+#include "rhap/perception/person_perception.h"
 #include "rhap/robot/mobile_manipulator.h"
+#include "rhap/sim/rgbd_renderer.h"
 #include "rhap/sim/walkers.h"
 
 namespace rhap::sim {
@@ -30,6 +32,14 @@ VecX body_velocity(const VecX& q0, const VecX& q1, double dt) {
 }
 
 }  // namespace
+
+const char* to_string(Sensing s) { return s == Sensing::kRgbd ? "rgbd" : "oracle"; }
+
+Sensing parse_sensing(const std::string& name) {
+  if (name == "oracle") return Sensing::kOracle;
+  if (name == "rgbd") return Sensing::kRgbd;
+  throw Error("sensing '" + name + "' is unknown; allowed: oracle, rgbd");
+}
 
 EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode, uint64_t seed,
                           const EpisodeParams& ep) {
@@ -133,6 +143,24 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     return path;
   });
 
+  // RGB-D sensing: the scene as the renderer sees it, and the perception cycle.
+  const bool rgbd = ep.sensing == Sensing::kRgbd;
+  std::unique_ptr<RenderWorld> render_world;
+  std::unique_ptr<perception::PersonPerception> person_perception;
+  const perception::PinholeIntrinsics camera_intrinsics = perception::xtion_640x480();
+  PeopleAnimator animator;
+  double next_frame = 0.0;
+  std::vector<double> perception_ms;
+  if (rgbd) {
+    check(ep.camera_hz > 0.0 && std::isfinite(ep.camera_hz), "episode params",
+          "camera_hz must be > 0");
+    render_world = std::make_unique<RenderWorld>(render_world_from_scene(sc.scene));
+    perception::PersonPerceptionParams pparams;
+    pparams.detect_every = ep.detect_every;
+    person_perception = std::make_unique<perception::PersonPerception>(
+        perception::make_segmenter(ep.backend), pparams);
+  }
+
   VecX q = sc.start_q, v = VecX::Zero(8);
   const VecX& vmax = robot->limits().velocity_max;
   const double check_period = 1.0 / (sc.whole_body ? ep.whole_body_check_hz : ep.base_check_hz);
@@ -161,7 +189,35 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     while (history.size() > 1 && history[1].first <= t - ep.perception_latency_s + 1e-9)
       history.pop_front();
     std::vector<pipeline::PersonObservation> obs;
-    if (walkers && history.front().first <= t - ep.perception_latency_s + 1e-9) {
+    if (rgbd) {
+      if (t >= next_frame - 1e-9) {
+        next_frame += 1.0 / ep.camera_hz;
+        const std::vector<RenderPerson> bodies =
+            walkers ? animator.update(walkers->walkers(), t) : std::vector<RenderPerson>{};
+        const perception::RgbdFrame frame = render(
+            *render_world, bodies, camera_intrinsics, perception::hsr_head_camera_pose(q, ep.head),
+            t, RenderParams{}, seed * 1000003ull + static_cast<uint64_t>(m.camera_frames));
+        const perception::PerceptionStep step = person_perception->process(frame);
+        ++m.camera_frames;
+        perception_ms.push_back(step.segment_ms + step.localize_ms + step.track_ms);
+        for (const perception::PersonTrack& tr : step.tracks)
+          obs.push_back({tr.id, t, tr.position_m});
+        // How often a visible person was reported (a track within 0.5 m).
+        std::vector<int> visible(bodies.size(), 0);
+        for (uint16_t label : frame.truth_instances.data)
+          for (size_t b = 0; label && b < bodies.size(); ++b)
+            if (bodies[b].id == label - 1) ++visible[b];
+        for (size_t b = 0; b < bodies.size(); ++b) {
+          if (visible[b] < 300) continue;
+          ++m.person_frames_visible;
+          for (const perception::PersonTrack& tr : step.tracks)
+            if ((tr.position_m - bodies[b].position_m).norm() <= 0.5) {
+              ++m.person_frames_reported;
+              break;
+            }
+        }
+      }
+    } else if (walkers && history.front().first <= t - ep.perception_latency_s + 1e-9) {
       const auto& [ts, seen] = history.front();
       for (const auto& [id, p] : seen)
         if (unit(rng) >= ep.perception_dropout)
@@ -287,6 +343,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     m.cycle_p99_ms = quantile(cycle_ms, 0.99);
   }
   if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
+  if (!perception_ms.empty()) m.perception_median_ms = median(perception_ms);
   return result;
 }
 

@@ -10,11 +10,29 @@
 #include <vector>
 
 #include "rhap/io/scenario.h"
+#include "rhap/perception/camera.h"
 #include "rhap/pipeline/predictive_planner.h"
 
 namespace rhap::sim {
 
+// How the pipeline learns where people are.
+enum class Sensing {
+  kOracle,  // true positions with noise, latency and dropouts (the stand-in below)
+  kRgbd,    // rendered head-camera frames → segmentation back-end → positions → tracks
+};
+const char* to_string(Sensing s);
+// "oracle" | "rgbd" (rhap::Error otherwise).
+Sensing parse_sensing(const std::string& name);
+
 struct EpisodeParams {
+  Sensing sensing = Sensing::kOracle;
+  // kRgbd: the HSR head camera (xtion_640x480) renders at camera_hz; the back-end ("truth",
+  // "dnn", "hog") segments every detect_every-th frame; tracks (perception/person_tracker.h)
+  // are the observations. Frames are processed in simulated time (no latency added).
+  std::string backend = "truth";
+  double camera_hz = 10.0;
+  int detect_every = 1;
+  perception::HeadCamera head;
   double control_dt_s = 0.05;          // robot control and world step
   double perception_noise_m = 0.03;    // σ per axis of reported positions
   double perception_latency_s = 0.1;   // a report at t shows the person at t − latency
@@ -40,6 +58,11 @@ struct EpisodeMetrics {
   int replans = 0, recoveries = 0, stops = 0, cycles = 0, budget_misses = 0;
   double cycle_median_ms = 0.0, cycle_p99_ms = 0.0;  // whole pipeline cycle
   double plan_median_ms = 0.0;                       // re-planning cycles only
+  // kRgbd sensing: frames, how often a visible person was reported, median perception time.
+  int camera_frames = 0;
+  int person_frames_visible = 0;      // Σ over frames of people with ≥ 300 visible pixels
+  int person_frames_reported = 0;     // ... of those, matched by a track within 0.5 m
+  double perception_median_ms = 0.0;  // render excluded: segmentation + positions + tracking
 };
 
 struct Frame {

@@ -1,0 +1,218 @@
+// rhap perceive eval  [--scenario NAME ...] [--backend truth|dnn|hog] [--camera robot|static]
+//                     [--detect-every N] [--head] [--duration S] [--seed N] [--json]
+//                     [--tracks-csv OUT.csv]
+// rhap perceive frame --scenario NAME --time S --out OUT.png [--backend …] [--camera …]
+// Person perception on rendered sequences modelled on the KTP tasks: CLEAR-MOT of the tracks and
+// of the raw detections against the rendered ground truth, in the paper's table layout.
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "rhap/core/error.h"
+#include "rhap/perception/segmenter.h"
+#include "rhap/sim/perception_eval.h"
+
+namespace rhap::cli {
+namespace {
+
+struct PerceiveOptions {
+  std::vector<std::string> scenarios;
+  std::string backend;  // "" = dnn where its models are present, else truth
+  std::string camera = "robot";
+  int detect_every = 1;
+  bool head = false;
+  double duration_s = 0.0;
+  int seed = 1;
+  bool json = false;
+  std::string tracks_csv;
+  // frame
+  double time_s = 5.0;
+  std::string out;
+};
+
+// The paper's Table (image processing): CenterMask2-Lite on KTP, and KTP's own tracker.
+struct PaperRow {
+  const char* task;
+  double motp_ours, motp_ktp, mota_ours, mota_ktp, fp_ours, fp_ktp, fn_ours, fn_ktp;
+};
+const PaperRow kPaper[] = {
+    {"back_and_forth", 0.176, 0.196, 91.7, 88.97, 5.9, 2.4, 1.1, 8.5},
+    {"random_walk", 0.171, 0.171, 76.0, 70.93, 2.3, 9.8, 8.6, 18.9},
+    {"side_by_side", 0.151, 0.146, 85.9, 87.22, 0.7, 1.2, 6.7, 11.6},
+    {"running", 0.136, 0.143, 91.6, 94.57, 0.0, 1.1, 4.2, 4.4},
+    {"group", 0.198, 0.181, 59.4, 47.91, 1.7, 9.1, 15.8, 42.53},
+};
+
+std::string default_backend() {
+  try {
+    perception::make_segmenter("dnn");
+    return "dnn";
+  } catch (const Error& e) {
+    std::cerr << "rhap perceive: the dnn back-end is not available (" << e.what()
+              << "); using --backend truth\n";
+    return "truth";
+  }
+}
+
+sim::SequenceCamera parse_camera(const std::string& c) {
+  if (c == "robot") return sim::SequenceCamera::kRobot;
+  if (c == "static") return sim::SequenceCamera::kStatic;
+  throw Error("--camera: '" + c + "' is not one of robot, static");
+}
+
+sim::PerceptionEvalParams eval_params(const PerceiveOptions& o) {
+  sim::PerceptionEvalParams p;
+  p.perception.detect_every = o.detect_every;
+  p.perception.localizer.head_mode = o.head;
+  p.duration_s = o.duration_s;
+  check(o.seed >= 0, "--seed", "must be ≥ 0");
+  p.seed = static_cast<uint64_t>(o.seed);
+  return p;
+}
+
+nlohmann::json mot_json(const perception::ClearMotResult& r) {
+  return {{"frames", r.frames},
+          {"ground_truth", r.ground_truth},
+          {"matches", r.matches},
+          {"motp_m", r.motp_m()},
+          {"mota", r.mota()},
+          {"fp_rate", r.fp_rate()},
+          {"fn_rate", r.fn_rate()},
+          {"false_positives", r.false_positives},
+          {"false_negatives", r.false_negatives},
+          {"id_switches", r.id_switches}};
+}
+
+int run_eval(const PerceiveOptions& o) {
+  std::vector<std::string> names = o.scenarios;
+  if (names.empty() || (names.size() == 1 && names[0] == "all"))
+    names = sim::perception_sequence_names();
+  const sim::SequenceCamera camera = parse_camera(o.camera);
+  const std::string backend = o.backend.empty() ? default_backend() : o.backend;
+  const sim::PerceptionEvalParams base = eval_params(o);
+  std::vector<sim::PerceptionEvalResult> results;
+  for (const std::string& name : names) {
+    const sim::PerceptionSequence seq = sim::make_perception_sequence(name, camera, o.seed);
+    sim::PerceptionEvalParams p = base;
+    p.progress = [&](int k, int n) {
+      if (k % 15 == 0 || k == n)
+        std::cerr << "\rrhap perceive: " << name << " frame " << k << " / " << n << std::flush;
+    };
+    results.push_back(sim::evaluate_perception(seq, perception::make_segmenter(backend), p));
+    std::cerr << "\n";
+  }
+  if (!o.tracks_csv.empty()) {
+    std::ofstream f(o.tracks_csv);
+    check(f.good(), "--tracks-csv", "cannot write " + o.tracks_csv);
+    f << "# perceived tracks: sequence, t_s, track id, x_m, y_m (map frame)\n"
+         "sequence,t_s,id,x_m,y_m\n";
+    for (const auto& r : results)
+      for (const auto& p : r.perceived)
+        f << r.sequence << "," << p.t_s << "," << p.track_id << "," << p.position_m.x() << ","
+          << p.position_m.y() << "\n";
+  }
+  if (o.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : results)
+      rows.push_back({{"sequence", r.sequence},
+                      {"backend", r.backend},
+                      {"camera", r.camera},
+                      {"detect_every", o.detect_every},
+                      {"head_mode", o.head},
+                      {"frames", r.frames},
+                      {"segmented_frames", r.segmented_frames},
+                      {"tracks", mot_json(r.tracks)},
+                      {"detections", mot_json(r.detections)},
+                      {"median_ms",
+                       {{"render", r.render_ms},
+                        {"segment", r.segment_ms},
+                        {"localize", r.localize_ms},
+                        {"track", r.track_ms}}}});
+    std::cout << rows.dump(2) << "\n";
+    return 0;
+  }
+  std::cout
+      << "Person perception, back-end " << backend << ", " << o.camera << " camera, detector every "
+      << o.detect_every << " frame(s)" << (o.head ? ", head positions" : "") << "\n"
+      << "CLEAR-MOT of the tracks (and of the per-frame detections, as the paper scored):\n\n";
+  std::cout << std::left << std::setw(16) << "task" << std::right << std::setw(8) << "frames"
+            << std::setw(10) << "MOTP m" << std::setw(9) << "MOTA %" << std::setw(8) << "FP %"
+            << std::setw(8) << "FN %" << std::setw(6) << "IDSW"
+            << "  |" << std::setw(10) << "det MOTP" << std::setw(9) << "det MOTA"
+            << "  |" << std::setw(12) << "paper MOTP" << std::setw(12) << "paper MOTA"
+            << "\n";
+  std::cout << std::fixed;
+  for (const auto& r : results) {
+    const PaperRow* paper = nullptr;
+    for (const PaperRow& row : kPaper)
+      if (r.sequence == row.task) paper = &row;
+    std::cout << std::left << std::setw(16) << r.sequence << std::right << std::setw(8) << r.frames
+              << std::setprecision(3) << std::setw(10) << r.tracks.motp_m() << std::setprecision(1)
+              << std::setw(9) << 100 * r.tracks.mota() << std::setw(8) << 100 * r.tracks.fp_rate()
+              << std::setw(8) << 100 * r.tracks.fn_rate() << std::setw(6) << r.tracks.id_switches
+              << "  |" << std::setprecision(3) << std::setw(10) << r.detections.motp_m()
+              << std::setprecision(1) << std::setw(9) << 100 * r.detections.mota() << "  |";
+    if (paper)
+      std::cout << std::setprecision(3) << std::setw(12) << paper->motp_ours << std::setprecision(1)
+                << std::setw(12) << paper->mota_ours;
+    std::cout << "\n";
+  }
+  std::cout << std::setprecision(2) << "\nmedian ms per frame: ";
+  for (const auto& r : results)
+    std::cout << r.sequence << " render " << r.render_ms << ", segment " << r.segment_ms
+              << ", localize " << r.localize_ms << ", track " << r.track_ms << "; ";
+  std::cout << "\npaper columns: CenterMask2-Lite on the KTP dataset (real images), for scale.\n";
+  return 0;
+}
+
+int run_frame(const PerceiveOptions& o) {
+  check(o.scenarios.size() == 1, "--scenario", "give exactly one sequence name");
+  check(!o.out.empty(), "--out", "an output PNG path is required");
+  const sim::PerceptionSequence seq =
+      sim::make_perception_sequence(o.scenarios[0], parse_camera(o.camera), o.seed);
+  check(o.time_s >= 0.0 && o.time_s <= seq.duration_s, "--time",
+        "must lie in [0, " + format_number(seq.duration_s) + "] s");
+  std::vector<sim::RenderPerson> bodies;
+  for (const sim::PersonTruth& p : seq.people_at(o.time_s))
+    bodies.push_back(sim::person_with_colours(p.id, p.position_m, p.heading_rad, p.speed_mps,
+                                              2 * M_PI * p.speed_mps * o.time_s / 1.4));
+  const perception::RgbdFrame frame =
+      sim::render(sim::render_world_from_scene(seq.scene), bodies, seq.intrinsics,
+                  seq.camera_pose(o.time_s), o.time_s, {}, static_cast<uint64_t>(o.seed));
+  sim::write_rgbd_png(o.out, frame, 0.5, 8.0, true);
+  std::cerr << "rhap perceive: wrote " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command add_perceive(CLI::App& root) {
+  CLI::App* app = root.add_subcommand("perceive", "Person perception on rendered RGB-D frames");
+  app->require_subcommand(1);
+  auto o = std::make_shared<PerceiveOptions>();
+  CLI::App* eval = app->add_subcommand("eval", "CLEAR-MOT on the KTP-like rendered sequences");
+  eval->add_option("--scenario", o->scenarios,
+                   "back_and_forth, random_walk, side_by_side, running, group or all (default)");
+  eval->add_option("--backend", o->backend,
+                   "truth, dnn or hog (default: dnn where its model files are present)");
+  eval->add_option("--camera", o->camera, "robot (HSR head camera, moving) or static");
+  eval->add_option("--detect-every", o->detect_every,
+                   "run the segmenter on every N-th frame, track in between");
+  eval->add_flag("--head", o->head, "head positions (top 10 % of the mask + 12.5 cm)");
+  eval->add_option("--duration", o->duration_s, "seconds per sequence (default: its own, 20 s)");
+  eval->add_option("--seed", o->seed, "random walks and render noise");
+  eval->add_option("--tracks-csv", o->tracks_csv, "write the perceived tracks");
+  eval->add_flag("--json", o->json, "print JSON");
+  CLI::App* frame = app->add_subcommand("frame", "Render one frame (RGB | depth) to a PNG");
+  frame->add_option("--scenario", o->scenarios, "sequence name")->required();
+  frame->add_option("--time", o->time_s, "seconds into the sequence");
+  frame->add_option("--camera", o->camera, "robot or static");
+  frame->add_option("--seed", o->seed, "random walks and render noise");
+  frame->add_option("--out", o->out, "output PNG")->required();
+  return {app, [o, eval]() { return eval->parsed() ? run_eval(*o) : run_frame(*o); }};
+}
+
+}  // namespace rhap::cli

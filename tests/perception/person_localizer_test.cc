@@ -1,0 +1,165 @@
+// Person localisation from masks and depth, and removal of people from the depth image.
+// Oracles: a flat "person" at a known depth seen by a known camera; brute-force dilation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rhap/core/error.h"
+#include "rhap/perception/person_localizer.h"
+#include "rhap/perception/truth_segmenter.h"
+
+namespace rhap::perception {
+namespace {
+
+// A camera 1 m above the origin looking along +x; everything at depth 6 m except a rectangle of
+// columns [u0, u1) × rows [v0, v1) at depth z (the "person", label 1).
+RgbdFrame person_frame(int u0, int u1, int v0, int v1, float z) {
+  RgbdFrame f;
+  f.intrinsics = xtion_640x480();
+  const int W = f.intrinsics.width, H = f.intrinsics.height;
+  f.rgb = RgbImage(W, H, 100);
+  f.depth_m = DepthImage(W, H, 6.0f);
+  f.truth_instances = LabelImage(W, H, 0);
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) f.depth_m.at(u, v) = z, f.truth_instances.at(u, v) = 1;
+  f.map_T_camera = camera_pose_looking(Vec3(0, 0, 1), 0.0, 0.0);
+  return f;
+}
+
+TEST(PersonLocalizer, BodyPositionIsTheMedianPixelAtTheMedianDepthPlusTheSurfaceOffset) {
+  const RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  const auto masks = TruthSegmenter().segment(f);
+  ASSERT_EQ(masks.size(), 1u);
+  EXPECT_EQ(masks[0].truth_id, 0);
+  EXPECT_EQ(masks[0].box.u0, 300);
+  EXPECT_EQ(masks[0].box.height, 300);
+  LocalizationReport report;
+  const auto d = localize_people(f, masks, {}, &report);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(report.kept, 1);
+  // Median pixel centre (320, 250) → optical (0, 3·10/fy, 3) → map (3, 0, 1 − 30/fy); then
+  // 0.05 m further along +x.
+  const PinholeIntrinsics K = xtion_640x480();
+  EXPECT_NEAR(d[0].position_m.x(), 3.05, 1e-9);
+  EXPECT_NEAR(d[0].position_m.y(), 3.0 * (K.cx - 320.0) / K.fx, 1e-9);
+  EXPECT_NEAR(d[0].position_m.z(), 1.0 - 3.0 * (250.0 - K.cy) / K.fy, 1e-9);
+  EXPECT_EQ(d[0].valid_pixels, 40 * 300);
+  EXPECT_DOUBLE_EQ(d[0].median_depth_m, 3.0);
+}
+
+TEST(PersonLocalizer, HeadModeUsesTheTopTenPercentAndTheOffsetAlongTheRay) {
+  const RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  LocalizerParams p;
+  p.head_mode = true;
+  const auto d = localize_people(f, TruthSegmenter().segment(f), p);
+  ASSERT_EQ(d.size(), 1u);
+  // Top 10 % of 300 rows = rows 100..129, median row centre 115 → v = 115.
+  const PinholeIntrinsics K = xtion_640x480();
+  const Vec3 surface(3.0, 0.0, 1.0 - 3.0 * (115.0 - K.cy) / K.fy);
+  const Vec3 ray = (surface - Vec3(0, 0, 1)).normalized();
+  const Vec3 expected = surface + 0.125 * ray;
+  EXPECT_NEAR((d[0].position_m - expected).norm(), 0.0, 1e-9);
+}
+
+TEST(PersonLocalizer, IgnoresNanAndZeroDepthAndDropsMasksWithoutDepthOrScore) {
+  RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  // Half the person without a return (NaN and 0): the estimate uses the rest.
+  for (int v = 100; v < 400; ++v)
+    for (int u = 300; u < 320; ++u) f.depth_m.at(u, v) = (u % 2) ? NAN : 0.0f;
+  auto masks = TruthSegmenter().segment(f);
+  auto d = localize_people(f, masks);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].valid_pixels, 20 * 300);
+  EXPECT_DOUBLE_EQ(d[0].median_depth_m, 3.0);
+  // No valid depth at all: no detection, counted.
+  for (float& z : f.depth_m.data) z = NAN;
+  LocalizationReport report;
+  d = localize_people(f, masks, {}, &report);
+  EXPECT_TRUE(d.empty());
+  EXPECT_EQ(report.without_depth, 1);
+  // Below the score threshold: not kept, counted.
+  f = person_frame(300, 340, 100, 400, 3.0f);
+  masks = TruthSegmenter().segment(f);
+  masks[0].score = 0.5;
+  d = localize_people(f, masks, {}, &report);
+  EXPECT_TRUE(d.empty());
+  EXPECT_EQ(report.below_threshold, 1);
+}
+
+TEST(PersonLocalizer, RejectsFramesWithoutPoseAndMasksOfTheWrongSize) {
+  RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  auto masks = TruthSegmenter().segment(f);
+  RgbdFrame no_pose = f;
+  no_pose.map_T_camera.reset();
+  EXPECT_THROW(localize_people(no_pose, masks), Error);
+  masks[0].mask = MaskImage(320, 240, 255);
+  EXPECT_THROW(localize_people(f, masks), Error);
+  EXPECT_THROW(remove_people(f, masks), Error);
+  RgbdFrame real = f;
+  real.truth_instances = {};
+  EXPECT_THROW(TruthSegmenter().segment(real), Error);
+  LocalizerParams p;
+  p.dilation_kernel_px = 4;
+  EXPECT_THROW(p.validate(), Error);
+}
+
+TEST(PersonLocalizer, RemovePeopleBlanksTheDilatedMaskOnly) {
+  const RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  const auto masks = TruthSegmenter().segment(f);
+  const DepthImage d = remove_people(f, masks);
+  // 4 iterations of a 5×5 square = a 17×17 square: 8 pixels beyond the mask on every side.
+  for (int v = 0; v < f.depth_m.height; ++v)
+    for (int u = 0; u < f.depth_m.width; ++u) {
+      const bool inside = u >= 300 - 8 && u < 340 + 8 && v >= 100 - 8 && v < 400 + 8;
+      ASSERT_EQ(std::isnan(d.at(u, v)), inside) << u << ", " << v;
+    }
+  // A mask below the threshold is not removed.
+  auto low = masks;
+  low[0].score = 0.1;
+  EXPECT_EQ(valid_depth_pixels(remove_people(f, low)), f.depth_m.pixels());
+}
+
+TEST(PersonLocalizer, DilationEqualsABruteForceSquareMaxFilter) {
+  MaskImage a(40, 30, 0), b(40, 30, 0);
+  a.at(3, 4) = 1, a.at(20, 15) = 9, b.at(39, 29) = 255, b.at(10, 0) = 1;
+  const MaskImage out = dilate_union(40, 30, {&a, &b}, 3, 2);  // a 5×5 square
+  for (int v = 0; v < 30; ++v)
+    for (int u = 0; u < 40; ++u) {
+      bool expect = false;
+      for (int dv = -2; dv <= 2; ++dv)
+        for (int du = -2; du <= 2; ++du) {
+          const int x = u + du, y = v + dv;
+          if (x >= 0 && x < 40 && y >= 0 && y < 30) expect |= a.at(x, y) || b.at(x, y);
+        }
+      ASSERT_EQ(out.at(u, v) != 0, expect) << u << ", " << v;
+    }
+}
+
+TEST(PersonLocalizer, AMaskCutByTheImageBorderIsPlacedFromItsInnerEdge) {
+  // A flat person 0.44 m wide at 3 m whose right half lies beyond the image's right border.
+  const PinholeIntrinsics K = xtion_640x480();
+  const int half_px = static_cast<int>(std::lround(0.22 * K.fx / 3.0));
+  const int centre_u = 640;  // the person's axis is at the border column
+  const RgbdFrame f = person_frame(centre_u - half_px, 640, 100, 400, 3.0f);
+  const auto d = localize_people(f, TruthSegmenter().segment(f));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_TRUE(d[0].cut_by_border);
+  // The true axis is at u = 640 → map y = −3·(640 − cx)/fx (image right is map −y).
+  const double y_true = -3.0 * (centre_u - K.cx) / K.fx;
+  // Within 5 cm (the inner edge is the 5th percentile column; the surface offset runs along
+  // the slanted ray).
+  EXPECT_NEAR(d[0].position_m.y(), y_true, 0.05);
+  EXPECT_NEAR(d[0].position_m.x(), 3.05, 0.01);
+  // Never treated as cut, the median column lies a quarter body (0.11 m) inside; cut but
+  // without the half-width shift, the inner edge lies half a body inside.
+  LocalizerParams p;
+  p.border_margin_px = -100;  // never cut
+  EXPECT_THROW(localize_people(f, TruthSegmenter().segment(f), p), Error);
+  p.border_margin_px = 0;
+  p.body_half_width_m = 0.0;
+  const auto uncorrected = localize_people(f, TruthSegmenter().segment(f), p);
+  EXPECT_GT(uncorrected[0].position_m.y() - y_true, 0.09);
+}
+
+}  // namespace
+}  // namespace rhap::perception
