@@ -160,7 +160,13 @@ std::string format_table(const MapBenchReport& r) {
        << w.median.sdf_ms << std::setw(8) << w.median.floor_ms << std::setw(9) << w.median.total_ms
        << std::setprecision(0) << std::setw(8) << w.rays << std::setw(7) << w.raw_flips
        << std::setprecision(3) << std::setw(9) << w.sdf_window_fraction << std::setprecision(2)
-       << std::setw(9) << w.speedup << std::setw(11) << w.maintained_speedup << "\n";
+       << std::setw(9) << w.speedup << std::setw(11);
+    if (w.maintained_speedup > 1000.0) {
+      os << ">1000";  // nothing (or next to nothing) changed: the incremental stages are ~0 ms
+    } else {
+      os << w.maintained_speedup;
+    }
+    os << "\n";
   }
   os << "speedup = full total / incremental total (same frames, same run); maint.spd on "
         "filter + sdf + floor only; window = EDT voxels / map voxels\n";

@@ -125,7 +125,13 @@ void window_sdf(const grid::OccupancyGrid<D>& occ, const Box<D>& outer, const Bo
     }
     std::copy_n(occ.data() + g.linear(idx), nx, ws->occ.data() + r * nx);
   }
-  distance::signed_distance(ws->occ, &ws->sdf);
+  {
+    // Small windows (and the 2-D floor field) run on one thread: an OpenMP region costs more than
+    // their work, a lot more on a busy machine. The result does not depend on the thread count.
+    constexpr int64_t kSerialBelow = int64_t{1} << 17;
+    ScopedThreads serial(ws->occ.count() < kSerialBelow ? 1 : num_threads());
+    distance::signed_distance(ws->occ, &ws->sdf);
+  }
   const float lo = static_cast<float>(-trunc_m), hi = static_cast<float>(trunc_m);
   const Veci<D> m = inner.hi - inner.lo + Veci<D>::Ones();
   const int64_t mrows = m.prod() / m[0];
