@@ -337,6 +337,13 @@ Vec3 normal_at(const Prim& p, const Vec3& x) {
 // Fraction of [a, b] covered by stripes of width g centred on multiples of the period.
 double stripe_coverage(double a, double b, double period, double g) {
   const double inv_period = 1.0 / period;
+  // Common case: [a, b] is narrower than the gap between stripes, so it meets at most the one
+  // nearest its centre.
+  if (b - a <= period - g) {
+    const double centre = fast_floor(0.5 * (a + b) * inv_period + 0.5) * period;
+    const double overlap = std::min(b, centre + 0.5 * g) - std::max(a, centre - 0.5 * g);
+    return overlap > 0.0 ? overlap / (b - a) : 0.0;
+  }
   auto F = [&](double x) {
     const double y = x + 0.5 * g;
     const double k = fast_floor(y * inv_period);
@@ -679,14 +686,11 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
       if (z < dp.min_range_m || z > dp.max_range_m) continue;
       const double cos_theta = std::clamp(static_cast<double>(cos_inc[i]), 0.0, 1.0);
       if (cos_theta < cos_max_incidence) continue;
-      bool edge = false;
-      const int du[4] = {-1, 1, 0, 0}, dv[4] = {0, 0, -1, 1};
-      for (int k = 0; k < 4 && !edge; ++k) {
-        const int uu = u + du[k], vv = v + dv[k];
-        if (uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
-        const float zn = z_exact[static_cast<size_t>(vv) * W + uu];
-        edge = !std::isfinite(zn) || std::abs(zn - z) > dp.edge_jump_m;
-      }
+      // An edge: a 4-neighbour without a return or with a depth step (NaN compares false).
+      const float jump = static_cast<float>(dp.edge_jump_m), zf = static_cast<float>(z);
+      auto smooth = [&](size_t j) { return std::abs(z_exact[j] - zf) <= jump; };
+      const bool edge = (u > 0 && !smooth(i - 1)) || (u + 1 < W && !smooth(i + 1)) ||
+                        (v > 0 && !smooth(i - W)) || (v + 1 < H && !smooth(i + W));
       const uint64_t h = key(frame_key, i, 5);
       const double u_edge = static_cast<double>(h >> 32) * 0x1.0p-32;
       const double u_random = static_cast<double>(h & 0xffffffffull) * 0x1.0p-32;
