@@ -85,6 +85,15 @@ TEST(RgbdRenderer, DepthOfPlanesAndBoxFacesIsAnalytic) {
   ASSERT_TRUE(f.map_T_camera.has_value());
   perception::validate(f);
   for (float z : f.depth_m.data) ASSERT_NEAR(z, 3.0, 1e-6);
+  // Image sizes that are not a multiple of the tile size, and an off-centre principal point.
+  PinholeIntrinsics odd = K;
+  odd.width = 101;
+  odd.height = 77;
+  odd.cx = 40.3;
+  odd.cy = 41.9;
+  const auto o = render(world, {}, odd, T, 0.0, RenderParams::exact());
+  ASSERT_TRUE(o.depth_m.same_size(101, 77));
+  for (float z : o.depth_m.data) ASSERT_NEAR(z, 3.0, 1e-6);
 
   // The floor seen by a tilted camera: every pixel's back-projection lies on z = 0.
   RenderWorld floor_only;
