@@ -35,6 +35,7 @@ test::BoxScene room() {
 
 struct Scenario {
   std::string name;
+  bool seeded = true;  // start from the room as a known prior (else from an empty map)
   // Scene and camera pose of frame k.
   std::function<void(int k, test::BoxScene* scene, Isometry3* pose)> frame;
 };
@@ -43,24 +44,26 @@ std::vector<Scenario> scenarios() {
   const test::BoxScene base = room();
   const double cam_h = 1.0, tilt = 0.35;  // HSR head height and tilt
   std::vector<Scenario> out;
-  out.push_back({"static camera", [=](int, test::BoxScene* s, Isometry3* T) {
+  out.push_back({"static camera", true, [=](int, test::BoxScene* s, Isometry3* T) {
                    *s = base;
                    *T = perception::camera_pose_looking(Vec3(0, 0, cam_h), 0.3, tilt);
                  }});
   // 0.2 m/s and 15°/s at 10 Hz.
-  out.push_back({"moving camera", [=](int k, test::BoxScene* s, Isometry3* T) {
+  out.push_back({"moving camera", true, [=](int k, test::BoxScene* s, Isometry3* T) {
                    *s = base;
                    const double yaw = 0.3 + 0.026 * k;
                    *T = perception::camera_pose_looking(
                        Vec3(0.02 * k * std::cos(yaw), 0.02 * k * std::sin(yaw), cam_h), yaw, tilt);
                  }});
   // A 0.5 m × 0.5 m × 1.2 m object crossing the view at 0.5 m/s (10 Hz) before a static camera.
-  out.push_back({"moving object", [=](int k, test::BoxScene* s, Isometry3* T) {
+  out.push_back({"moving object", true, [=](int k, test::BoxScene* s, Isometry3* T) {
                    *s = base;
                    const Vec3 lo(2.2, -1.5 + 0.05 * k, 0.0);
                    s->boxes.push_back(Box3{lo, lo + Vec3(0.5, 0.5, 1.2)});
                    *T = perception::camera_pose_looking(Vec3(0, 0, cam_h), 0.0, tilt);
                  }});
+  // The moving camera without a prior: every frame maps new space (the worst case).
+  out.push_back({"unknown room", false, out[1].frame});
   return out;
 }
 
@@ -85,8 +88,10 @@ MapBenchReport run_map_bench(const MapBenchOptions& o) {
     perception::StaticMapParams full_params = params;
     full_params.incremental = false;
     perception::StaticMap full(full_params);
-    inc.seed(prior);
-    full.seed(prior);
+    if (sc.seeded) {
+      inc.seed(prior);
+      full.seed(prior);
+    }
     std::vector<perception::StaticMapUpdateReport> ri, rf;
     for (int k = 0; k < warmup + frames; ++k) {
       test::BoxScene scene;

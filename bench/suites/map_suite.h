@@ -4,8 +4,9 @@
 // 256×256×32 of 0.05 m, seeded with the room as a known prior. Each scenario's frames go through
 // two maps in the same run, one incremental and one recomputing filter, SDF and floor field in
 // full, and the medians per stage (ray casting, filter, SDF, floor EDT) and their ratio are
-// reported. The first `warmup_frames` frames (the map settling from the rasterised prior onto
-// the observed surfaces) are left out of the medians.
+// reported. "unknown room" runs the moving camera from an empty map (no prior): the worst case. The
+// first `warmup_frames` frames (the map settling from the rasterised prior onto the observed
+// surfaces) are left out of the medians.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,7 +29,7 @@ struct MapStageMedians {
 };
 
 struct MapBenchRow {
-  std::string scenario;  // "static camera", "moving camera", "moving object"
+  std::string scenario;  // "static camera", "moving camera", "moving object", "unknown room"
   std::string method;    // "incremental" or "full"
   MapStageMedians median;
   int frames = 0;
