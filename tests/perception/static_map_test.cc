@@ -438,5 +438,29 @@ TEST(StaticMap, SharedFieldsAreSnapshots) {
   EXPECT_NE(map.shared_sdf_field(distance::Outside::kFree)->outside(), b->outside());
 }
 
+// A camera outside the map looking in: rays are clipped to the map box, ends outside are
+// counted; a filter that keeps everything (min_component_voxels 1) keeps every raw voxel.
+TEST(StaticMap, CameraOutsideTheMapAndNoFilter) {
+  StaticMapParams p = small_params();
+  p.min_component_voxels = 1;
+  p.cloud.max_range_m = 8.0;
+  StaticMap map(p);
+  const PinholeIntrinsics K = camera_160x120();
+  const Box3 wall{Vec3(1.0, -3.0, 0.0), Vec3(1.3, 3.0, 3.0)};
+  const Box3 far_wall{Vec3(4.0, -8.0, 0.0), Vec3(4.3, 8.0, 3.0)};  // beyond the map's x edge
+  const Isometry3 T = camera_pose_looking(Vec3(-3.0, 0.0, 1.0), 0.0, 0.0);  // map: x ∈ [-2, 2]
+  StaticMapUpdateReport r;
+  for (int i = 0; i < 2; ++i) {
+    r = map.integrate(frame_of(K, render(BoxScene{{wall, far_wall}, true}, K, T), T));
+    expect_consistent(map);
+  }
+  EXPECT_GT(r.voxels_hit, 100);
+  EXPECT_GT(r.ends_outside_map, 1000);  // the far wall: its rays clear up to the map's edge
+  EXPECT_GT(occupied_in(map.occupancy(), Box3{Vec3(0.95, -1.9, 0.1), Vec3(1.1, 1.9, 1.5)}), 100);
+  EXPECT_EQ(map.occupancy().values(), map.raw_occupancy().values());
+  // Free space between the map's edge and the wall was cleared.
+  EXPECT_LT(map.log_odds().at(map.geometry().index_of(Vec3(-1.5, 0.0, 1.0))), 0.0f);
+}
+
 }  // namespace
 }  // namespace rhap::perception
