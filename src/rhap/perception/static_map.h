@@ -109,6 +109,10 @@ template <int D>
 grid::Grid<float, D> truncated_signed_distance(const grid::OccupancyGrid<D>& occupancy,
                                                double truncation_m);
 
+// Closed-loop use: StaticMap map(params); map.seed(known_occupancy); then per RGB-D frame
+// map.integrate(frame, depth_with_people_masked_to_nan) and hand the planner
+// map.shared_sdf_field() and the predictor map.shared_floor_field() (new snapshots only when
+// the fields changed). Not thread-safe: one thread updates and reads a map.
 class StaticMap {
  public:
   explicit StaticMap(const StaticMapParams& params = {});
