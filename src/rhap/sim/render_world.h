@@ -104,7 +104,7 @@ struct SceneStyle {
 
 // The scene's boxes, vertical cylinders and walls as solids plus a floor at z = 0. A 2-D scene's
 // boxes use their x-y part and are given the height of its walls (or 0.75 m, a table, without).
-// A ROS map in the scene is not rendered (a note is not needed: it is not a solid).
+// A scene's ROS map (ros_map) is not rendered: only its boxes, cylinders and walls are.
 RenderWorld render_world_from_scene(const io::Scene& scene, const SceneStyle& style = {});
 
 }  // namespace rhap::sim
