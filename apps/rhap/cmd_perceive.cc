@@ -31,6 +31,7 @@ struct PerceiveOptions {
   // frame
   double time_s = 5.0;
   std::string out;
+  bool labels = false;
 };
 
 // The paper's Table (image processing): CenterMask2-Lite on KTP, and KTP's own tracker.
@@ -182,7 +183,7 @@ int run_frame(const PerceiveOptions& o) {
   const perception::RgbdFrame frame =
       sim::render(sim::render_world_from_scene(seq.scene), bodies, seq.intrinsics,
                   seq.camera_pose(o.time_s), o.time_s, {}, static_cast<uint64_t>(o.seed));
-  sim::write_rgbd_png(o.out, frame, 0.5, 8.0, true);
+  sim::write_rgbd_png(o.out, frame, 0.5, 8.0, o.labels);
   std::cerr << "rhap perceive: wrote " << o.out << "\n";
   return 0;
 }
@@ -212,6 +213,7 @@ Command add_perceive(CLI::App& root) {
   frame->add_option("--camera", o->camera, "robot or static");
   frame->add_option("--seed", o->seed, "random walks and render noise");
   frame->add_option("--out", o->out, "output PNG")->required();
+  frame->add_flag("--labels", o->labels, "tint each person's truth pixels");
   return {app, [o, eval]() { return eval->parsed() ? run_eval(*o) : run_frame(*o); }};
 }
 

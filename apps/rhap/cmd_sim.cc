@@ -55,7 +55,8 @@ std::string resolve(const std::string& name, const std::string& dir) {
 struct Summary {
   std::string scenario, method, sensing;
   int camera_frames = 0, person_frames_visible = 0, person_frames_reported = 0;
-  std::vector<double> perception_ms;
+  std::vector<double> perception_ms, map_ms;
+  int64_t map_spurious_max = 0, map_missing_max = 0;
   int runs = 0, runs_with_collision = 0, collisions = 0, goal_reached = 0;
   std::vector<double> time_to_goal, person_clearance, obstacle_clearance, path, cycle_med,
       cycle_p99;
@@ -79,6 +80,9 @@ nlohmann::json row_json(const Summary& s) {
       {"visible_people_reported_fraction",
        s.person_frames_visible ? double(s.person_frames_reported) / s.person_frames_visible : NAN},
       {"perception_median_ms", med(s.perception_ms)},
+      {"map_update_median_ms", med(s.map_ms)},
+      {"map_spurious_voxels_max", s.map_spurious_max},
+      {"map_missing_voxels_max", s.map_missing_max},
       {"runs", s.runs},
       {"collisions", s.collisions},
       {"runs_with_collision", s.runs_with_collision},
@@ -203,6 +207,9 @@ int run_sim(const SimOptions& o) {
     s.person_frames_visible += m.person_frames_visible;
     s.person_frames_reported += m.person_frames_reported;
     if (m.camera_frames) s.perception_ms.push_back(m.perception_median_ms);
+    if (m.map_frames) s.map_ms.push_back(m.map_median_ms);
+    s.map_spurious_max = std::max(s.map_spurious_max, m.map_spurious_voxels_max);
+    s.map_missing_max = std::max(s.map_missing_max, m.map_missing_voxels_max);
     if (!r.frames.empty()) recorded.push_back(std::move(r));
   }
   std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
@@ -234,10 +241,11 @@ int run_sim(const SimOptions& o) {
           r["cycle_p99_ms"].get<double>());
       if (s.camera_frames)
         std::printf(
-            "          rgbd: %d camera frames, visible people reported %.1f%%, "
-            "perception %.1f ms median\n",
+            "          rgbd: %d camera frames, visible people reported %.1f%%, perception %.1f ms "
+            "median; map update %.1f ms median, at most %lld spurious / %lld missing voxels\n",
             s.camera_frames, 100.0 * r["visible_people_reported_fraction"].get<double>(),
-            r["perception_median_ms"].get<double>());
+            r["perception_median_ms"].get<double>(), r["map_update_median_ms"].get<double>(),
+            static_cast<long long>(s.map_spurious_max), static_cast<long long>(s.map_missing_max));
     }
   }
   if (!o.html.empty()) {

@@ -95,6 +95,21 @@ TEST(LazyComposite, NoPeopleIsTheStaticField) {
   EXPECT_EQ(lazy.distance(p, 5.0), s->distance(p));
 }
 
+TEST(LazyComposite, AnUpdatedStaticMapReplacesTheStaticPart) {
+  LazyCompositeField lazy(room_field());
+  lazy.update(walkers(0.0));
+  // A map that has learnt of a new obstacle: the composite answers with it, people included.
+  grid::OccupancyGrid3 occ(
+      grid::GridGeometry3::make(Vec3i(60, 50, 24), Vec3(-1.5, -1.25, 0.025), 0.05), 0);
+  grid::mark_box(occ, Box3{Vec3(0.0, 0.0, 0.0), Vec3(0.2, 0.2, 1.0)});
+  const auto updated =
+      std::make_shared<GridDistanceField3>(GridDistanceField3::from_occupancy(occ));
+  lazy.set_static_field(updated);
+  for (const Vec3& p : {Vec3(0.1, 0.1, 0.5), Vec3(-1.0, -0.5, 0.5), Vec3(0.7, 0.4, 0.3)})
+    EXPECT_DOUBLE_EQ(lazy.distance(p, 0.5), oracle(*updated, walkers(0.0), {}, p, 0.5));
+  EXPECT_THROW(lazy.set_static_field(nullptr), Error);
+}
+
 TEST(MaterialisedComposite, ExactAtVoxelCentresAndStepsWithinTruncation) {
   const auto s = room_field();
   CompositeParams params;

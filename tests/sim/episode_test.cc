@@ -115,6 +115,9 @@ TEST(Episode, RgbdSensingFromRenderedFramesReachesTheGoalWithoutCollision) {
   // The person was in view for a while and was reported in most of those frames.
   EXPECT_GT(r.metrics.person_frames_visible, 10);
   EXPECT_GE(r.metrics.person_frames_reported, 0.8 * r.metrics.person_frames_visible);
+  // The map was updated from people-free depth and gained no ghost obstacles.
+  EXPECT_GT(r.metrics.map_frames, 50);
+  EXPECT_EQ(r.metrics.map_spurious_voxels_max, 0);
   EXPECT_EQ(parse_sensing("rgbd"), Sensing::kRgbd);
   EXPECT_THROW(parse_sensing("lidar"), Error);
   p.backend = "sonar";

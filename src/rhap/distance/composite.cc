@@ -17,6 +17,11 @@ LazyCompositeField::LazyCompositeField(std::shared_ptr<const DistanceField3> sta
   params_.validate();
 }
 
+void LazyCompositeField::set_static_field(std::shared_ptr<const DistanceField3> static_field) {
+  check(static_field != nullptr, "LazyCompositeField", "the static field is null");
+  static_field_ = std::move(static_field);
+}
+
 void LazyCompositeField::update(Predictions predictions) {
   predictions.validate();
   predictions_ = std::move(predictions);

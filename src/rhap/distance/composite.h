@@ -22,6 +22,8 @@ class LazyCompositeField final : public TimedField3 {
 
   // Replaces the predictions (validated; throws rhap::Error on bad input, keeping the old ones).
   void update(Predictions predictions);
+  // Replaces the static part (a map that was updated); rhap::Error when null.
+  void set_static_field(std::shared_ptr<const DistanceField3> static_field);
 
   double distance(const Vec3& p_m, double t_s, Vec3* J_d_p = nullptr) const override;
 

@@ -50,10 +50,10 @@ Isometry3 camera_pose_look_at(const Vec3& position_m, const Vec3& target_m);
 // 0.98 m + lift above the floor (the head rides on the lift in rhap's model), looking along θ + pan
 // and tilted down by tilt_down_rad. Throws rhap::Error for a q with fewer than 4 entries.
 struct HeadCamera {
-  double forward_m = 0.12;      // camera ahead of the base centre
-  double height_m = 0.98;       // camera height at lift 0
-  double pan_rad = 0.0;         // head pan (left positive)
-  double tilt_down_rad = 0.35;  // head tilt, looking down
+  double forward_m = 0.12;     // camera ahead of the base centre
+  double height_m = 0.98;      // camera height at lift 0
+  double pan_rad = 0.0;        // head pan (left positive)
+  double tilt_down_rad = 0.1;  // head tilt, looking down (people at ≥ 2.5 m fully in view)
 };
 Isometry3 hsr_head_camera_pose(const VecX& q, const HeadCamera& head = {});
 

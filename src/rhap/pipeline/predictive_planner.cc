@@ -54,6 +54,13 @@ PredictivePlanner::PredictivePlanner(std::shared_ptr<const robot::RobotModel> ro
   check(robot_ != nullptr, "PredictivePlanner", "robot is required");
 }
 
+void PredictivePlanner::update_map(std::shared_ptr<const distance::DistanceField3> static_field,
+                                   std::shared_ptr<const distance::DistanceField2> floor_field) {
+  check(floor_field != nullptr, "PredictivePlanner::update_map", "the floor field is null");
+  field_->set_static_field(std::move(static_field));
+  floor_ = std::move(floor_field);
+}
+
 void PredictivePlanner::observe(const std::vector<PersonObservation>& observations) {
   for (const PersonObservation& o : observations) {
     auto it = tracks_.find(o.id);

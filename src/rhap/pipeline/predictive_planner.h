@@ -66,6 +66,10 @@ class PredictivePlanner {
   }
   // Person detections (any order of ids; per id increasing times, see TrackHistory).
   void observe(const std::vector<PersonObservation>& observations);
+  // A new static map (e.g. perception/static_map.h after a frame): the 3-D field for the planner
+  // and the 2-D floor field for the predictor. rhap::Error when either is null.
+  void update_map(std::shared_ptr<const distance::DistanceField3> static_field,
+                  std::shared_ptr<const distance::DistanceField2> floor_field);
   // One cycle at t_s with the robot's configuration and velocity (planner coordinates).
   CycleReport cycle(double t_s, const VecX& q, const VecX& v);
   const planning::RecedingHorizonPlanner& planner() const { return planner_; }

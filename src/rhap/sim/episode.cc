@@ -13,6 +13,7 @@
 #include "rhap/gp/se2.h"
 #include "rhap/grid/collapse.h"
 #include "rhap/perception/person_perception.h"
+#include "rhap/perception/static_map.h"
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/sim/rgbd_renderer.h"
 #include "rhap/sim/walkers.h"
@@ -143,14 +144,17 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     return path;
   });
 
-  // RGB-D sensing: the scene as the renderer sees it, and the perception cycle.
+  // RGB-D sensing: the scene as the renderer sees it, and the perception cycle. A mapped voxel
+  // farther than kGhostDistance_m from every true obstacle is a ghost (surface noise is not).
+  constexpr double kGhostDistance_m = 0.15;
   const bool rgbd = ep.sensing == Sensing::kRgbd;
   std::unique_ptr<RenderWorld> render_world;
   std::unique_ptr<perception::PersonPerception> person_perception;
   const perception::PinholeIntrinsics camera_intrinsics = perception::xtion_640x480();
   PeopleAnimator animator;
   double next_frame = 0.0;
-  std::vector<double> perception_ms;
+  std::vector<double> perception_ms, map_ms;
+  std::unique_ptr<perception::StaticMap> static_map;
   if (rgbd) {
     check(ep.camera_hz > 0.0 && std::isfinite(ep.camera_hz), "episode params",
           "camera_hz must be > 0");
@@ -159,6 +163,14 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     pparams.detect_every = ep.detect_every;
     person_perception = std::make_unique<perception::PersonPerception>(
         perception::make_segmenter(ep.backend), pparams);
+    if (ep.map_from_camera) {
+      perception::StaticMapParams mp;
+      mp.geometry = occ.geometry();
+      // Floor returns reach ±5 cm at 4 m (2σ of the depth noise): below 0.12 m is floor.
+      mp.cloud.floor_height_m = 0.12;
+      static_map = std::make_unique<perception::StaticMap>(mp);
+      static_map->seed(occ);
+    }
   }
 
   VecX q = sc.start_q, v = VecX::Zero(8);
@@ -197,7 +209,26 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         const perception::RgbdFrame frame = render(
             *render_world, bodies, camera_intrinsics, perception::hsr_head_camera_pose(q, ep.head),
             t, RenderParams{}, seed * 1000003ull + static_cast<uint64_t>(m.camera_frames));
-        const perception::PerceptionStep step = person_perception->process(frame);
+        const perception::PerceptionStep step =
+            person_perception->process(frame, static_map != nullptr);
+        if (static_map && step.static_depth) {
+          const perception::StaticMapUpdateReport u =
+              static_map->integrate(frame, *step.static_depth);
+          map_ms.push_back(u.total_ms);
+          ++m.map_frames;
+          if (u.filtered_flips > 0) {
+            int64_t spurious = 0, missing = 0;
+            const auto& mapped = static_map->occupancy();
+            const auto& true_sdf = static_field->values();
+            for (int64_t i = 0; i < occ.count(); ++i) {
+              spurious += mapped[i] && true_sdf[i] > kGhostDistance_m;
+              missing += !mapped[i] && occ[i];
+            }
+            m.map_spurious_voxels_max = std::max(m.map_spurious_voxels_max, spurious);
+            m.map_missing_voxels_max = std::max(m.map_missing_voxels_max, missing);
+            pipe.update_map(static_map->shared_sdf_field(), static_map->shared_floor_field());
+          }
+        }
         ++m.camera_frames;
         perception_ms.push_back(step.segment_ms + step.localize_ms + step.track_ms);
         for (const perception::PersonTrack& tr : step.tracks)
@@ -344,6 +375,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   }
   if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
   if (!perception_ms.empty()) m.perception_median_ms = median(perception_ms);
+  if (!map_ms.empty()) m.map_median_ms = median(map_ms);
   return result;
 }
 

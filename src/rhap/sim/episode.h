@@ -33,6 +33,10 @@ struct EpisodeParams {
   double camera_hz = 10.0;
   int detect_every = 1;
   perception::HeadCamera head;
+  // kRgbd: the static map (perception/static_map.h) is seeded with the scene and updated from the
+  // people-free depth of every segmented frame; the planner and the predictor use it (metrics
+  // and walkers keep the true scene).
+  bool map_from_camera = true;
   double control_dt_s = 0.05;          // robot control and world step
   double perception_noise_m = 0.03;    // σ per axis of reported positions
   double perception_latency_s = 0.1;   // a report at t shows the person at t − latency
@@ -60,9 +64,13 @@ struct EpisodeMetrics {
   double plan_median_ms = 0.0;                       // re-planning cycles only
   // kRgbd sensing: frames, how often a visible person was reported, median perception time.
   int camera_frames = 0;
-  int person_frames_visible = 0;      // Σ over frames of people with ≥ 300 visible pixels
-  int person_frames_reported = 0;     // ... of those, matched by a track within 0.5 m
-  double perception_median_ms = 0.0;  // render excluded: segmentation + positions + tracking
+  int person_frames_visible = 0;        // Σ over frames of people with ≥ 300 visible pixels
+  int person_frames_reported = 0;       // ... of those, matched by a track within 0.5 m
+  double perception_median_ms = 0.0;    // render excluded: segmentation + positions + tracking
+  int map_frames = 0;                   // frames integrated into the static map
+  int64_t map_spurious_voxels_max = 0;  // max over time: mapped > 0.15 m from any true obstacle
+  int64_t map_missing_voxels_max = 0;   // max over time: occupied in the scene, free in the map
+  double map_median_ms = 0.0;           // static map update (rays, filter, SDF, floor EDT)
 };
 
 struct Frame {
