@@ -18,6 +18,8 @@ Command add_field(CLI::App& root);
 Command add_bench(CLI::App& root);
 // Adds `predict` under the `bench` subcommand (call after add_bench; dispatch it before bench).
 Command add_bench_predict(CLI::App& root);
+// Adds `perceive` under `bench` (same rules as add_bench_predict).
+Command add_bench_perceive(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_plan(CLI::App& root);
 Command add_predict(CLI::App& root);
