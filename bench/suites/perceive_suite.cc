@@ -263,42 +263,56 @@ PerceiveBenchReport run_perceive_bench(const PerceiveBenchOptions& o) {
               : "dnn was not requested (--backends); the cycle runs " + report.cycle_backend;
   }
   if (report.cycle_backend.empty()) return report;  // nothing available (truth always is)
+  // Every N runs on the same frame before the next frame, so that load from other processes on
+  // a shared machine falls on all of them alike (same-run ratios).
+  progress("cycle " + report.cycle_backend + ", segmenter every N frames, N interleaved per frame");
+  struct CycleRun {
+    std::unique_ptr<perception::PersonPerception> perception;
+    std::unique_ptr<perception::StaticMap> map;
+    std::vector<double> frame_ms, seg_ms, loc_ms, rem_ms, trk_ms, map_ms;
+  };
+  std::vector<CycleRun> runs;
   for (int n : o.detect_every) {
-    progress("cycle " + report.cycle_backend + ", segmenter every " + std::to_string(n) +
-             " frame(s)");
-    CycleRow row;
-    row.detect_every = n;
     perception::PersonPerceptionParams pp_params;
     pp_params.detect_every = n;
-    perception::PersonPerception pp(perception::make_segmenter(report.cycle_backend, so),
-                                    pp_params);
-    perception::StaticMap map(room_map_params(room, true));
-    map.seed(room);
-    std::vector<double> frame_ms, seg_ms, loc_ms, rem_ms, trk_ms, map_ms;
-    for (int k = 0; k < total; ++k) {
+    CycleRun run;
+    run.perception = std::make_unique<perception::PersonPerception>(
+        perception::make_segmenter(report.cycle_backend, so), pp_params);
+    run.map = std::make_unique<perception::StaticMap>(room_map_params(room, true));
+    run.map->seed(room);
+    runs.push_back(std::move(run));
+  }
+  for (int k = 0; k < total; ++k) {
+    for (CycleRun& run : runs) {
       Stopwatch sw;
-      const perception::PerceptionStep step = pp.process(frames[k], true);
+      const perception::PerceptionStep step = run.perception->process(frames[k], true);
       double m_ms = 0.0;
-      if (step.static_depth) m_ms = map.integrate(frames[k], *step.static_depth).total_ms;
+      if (step.static_depth) m_ms = run.map->integrate(frames[k], *step.static_depth).total_ms;
       const double ms = sw.elapsed_ms();
       if (!measured(k)) continue;
-      frame_ms.push_back(ms);
-      trk_ms.push_back(step.track_ms);
+      run.frame_ms.push_back(ms);
+      run.trk_ms.push_back(step.track_ms);
       if (step.segmented) {
-        seg_ms.push_back(step.segment_ms);
-        loc_ms.push_back(step.localize_ms);
-        rem_ms.push_back(step.remove_ms);
-        map_ms.push_back(m_ms);
+        run.seg_ms.push_back(step.segment_ms);
+        run.loc_ms.push_back(step.localize_ms);
+        run.rem_ms.push_back(step.remove_ms);
+        run.map_ms.push_back(m_ms);
       }
     }
-    row.frame = stage_of(frame_ms);
-    row.mean_ms = mean_of(frame_ms);
+  }
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const int n = o.detect_every[i];
+    const CycleRun& run = runs[i];
+    CycleRow row;
+    row.detect_every = n;
+    row.frame = stage_of(run.frame_ms);
+    row.mean_ms = mean_of(run.frame_ms);
     row.hz = row.mean_ms > 0.0 ? 1000.0 / row.mean_ms : 0.0;
-    row.segment = stage_of(seg_ms);
-    row.localize = stage_of(loc_ms);
-    row.remove = stage_of(rem_ms);
-    row.track = stage_of(trk_ms);
-    row.map = stage_of(map_ms);
+    row.segment = stage_of(run.seg_ms);
+    row.localize = stage_of(run.loc_ms);
+    row.remove = stage_of(run.rem_ms);
+    row.track = stage_of(run.trk_ms);
+    row.map = stage_of(run.map_ms);
 
     // What N costs: CLEAR-MOT of the tracks on the rendered sequences.
     perception::ClearMotResult pooled;
