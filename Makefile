@@ -86,7 +86,7 @@ test-asan: deps
 	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRHAP_SANITIZE=ON -DRHAP_BUILD_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS) --target rhap_tests
 	RHAP_MODEL_DIR=$(CURDIR)/$(BUILD)/models ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(ASAN)/tests/rhap_tests --gtest_brief=1 --gtest_filter='-PerceptionEval.*:Episode.Rgbd*'
+	  $(ASAN)/tests/rhap_tests --gtest_brief=1 --gtest_filter='-PerceptionEval.*:PerceivedWalkers.*:Episode.Rgbd*'
 # (The rendered closed-loop and sequence evaluations run in `make test`; under the sanitizers
 # they would take minutes. The renderer, segmenters, localizer and map are checked here.)
 

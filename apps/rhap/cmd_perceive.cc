@@ -1,6 +1,8 @@
 // rhap perceive eval  [--scenario NAME ...] [--backend truth|dnn|hog] [--camera robot|static]
 //                     [--detect-every N] [--head] [--duration S] [--seed N] [--json]
 //                     [--tracks-csv OUT.csv]
+// rhap perceive predict [--camera static|robot|both] [--minutes M] [--walkers N] [--backend …]
+//                       [--seed N] [--json]
 // rhap perceive frame --scenario NAME --time S --out OUT.png [--backend …] [--camera …]
 // Person perception on rendered sequences modelled on the KTP tasks: CLEAR-MOT of the tracks and
 // of the raw detections against the rendered ground truth, in the paper's table layout.
@@ -12,7 +14,12 @@
 
 #include "commands.h"
 #include "rhap/core/error.h"
+#include "rhap/distance/grid_field.h"
 #include "rhap/perception/segmenter.h"
+#include "rhap/prediction/baselines.h"
+#include "rhap/prediction/evaluate.h"
+#include "rhap/prediction/gp_predictor.h"
+#include "rhap/sim/perceived_walkers.h"
 #include "rhap/sim/perception_eval.h"
 
 namespace rhap::cli {
@@ -32,6 +39,10 @@ struct PerceiveOptions {
   double time_s = 5.0;
   std::string out;
   bool labels = false;
+  // predict
+  std::string predict_camera = "both";
+  double minutes = 5.0;
+  int walkers = 2;
 };
 
 // The paper's Table (image processing): CenterMask2-Lite on KTP, and KTP's own tracker.
@@ -188,6 +199,120 @@ int run_frame(const PerceiveOptions& o) {
   return 0;
 }
 
+// The paper's prediction rows from RGB-D sources: ADE/FDE of CVM, LVM and the paper's predictor
+// when fed the true positions ("motion capture") and the perceived ones of a static and a robot
+// camera, always scored against the true futures.
+int run_predict(const PerceiveOptions& o) {
+  using namespace prediction;
+  check(o.minutes > 0 && o.minutes <= 120, "--minutes", "must lie in (0, 120]");
+  check(o.predict_camera == "static" || o.predict_camera == "robot" || o.predict_camera == "both",
+        "--camera", "'" + o.predict_camera + "' is not one of static, robot, both");
+  const std::string backend = o.backend.empty() ? default_backend() : o.backend;
+  std::vector<sim::SequenceCamera> cameras;
+  if (o.predict_camera != "robot") cameras.push_back(sim::SequenceCamera::kStatic);
+  if (o.predict_camera != "static") cameras.push_back(sim::SequenceCamera::kRobot);
+  CvmPredictor cvm(SingleSample::kStationary);
+  LvmPredictor lvm(SingleSample::kStationary);
+  GpPredictor gp(GpPredictorParams::paper_oxford_ihm());
+  const std::vector<const Predictor*> predictors = {&cvm, &lvm, &gp};
+  ProtocolParams protocol = ProtocolParams::atlas();
+  protocol.completeness = Completeness::kAgent;
+  protocol.resampling = Resampling::kLinear;  // 10 Hz frames onto the 0.4 s grid
+  protocol.grid_origin_s = 0.0;               // one grid for truth and perception
+  EvaluationParams params;
+  struct Row {
+    std::string source;
+    EvaluationTable table;
+    double error_m = 0.0;
+    int64_t samples = 0, truth_samples = 0;
+  };
+  std::vector<Row> rows;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    sim::PerceivedWalkersParams wp;
+    wp.duration_s = 60.0 * o.minutes;
+    wp.walkers = o.walkers;
+    wp.camera = cameras[c];
+    wp.backend = backend;
+    wp.detect_every = o.detect_every;
+    wp.seed = static_cast<uint64_t>(o.seed);
+    const char* name = cameras[c] == sim::SequenceCamera::kStatic ? "static" : "robot";
+    wp.progress = [name](int k, int n) {
+      if (k % 100 == 0 || k == n)
+        std::cerr << "\rrhap perceive predict: " << name << " camera frame " << k << " / " << n
+                  << std::flush;
+    };
+    const sim::PerceivedWalkers w = sim::record_perceived_walkers(wp);
+    std::cerr << "\n";
+    params.context.goals_m = w.goals_m;
+    params.context.obstacles =
+        std::make_shared<distance::GridDistanceField2>(w.floor_sdf_m, distance::Outside::kFree);
+    if (c == 0)
+      rows.push_back({"motion capture", evaluate(w.truth, protocol, predictors, params), 0.0,
+                      w.truth_samples, w.truth_samples});
+    // Observations from the perceived tracks, futures from the truth at the same times.
+    std::vector<PredictionProblem> problems = extract_problems(w.perceived, protocol);
+    const int steps = protocol.longest_horizon_steps();
+    std::vector<PredictionProblem> kept;
+    for (PredictionProblem& p : problems) {
+      bool any = false;
+      for (size_t i = 0; i < p.scene.people.size(); ++i) {
+        if (p.futures_m[i].empty()) continue;
+        const TrackRecord& truth = w.truth.tracks[p.scene.people[i].id - 1];
+        std::vector<Vec2> future;
+        Vec2 q;
+        for (int k = 1; k <= steps; ++k)
+          if (sim::truth_at(truth, p.scene.t_now_s + k * p.scene.dt_s, 0.2, &q))
+            future.push_back(q);
+        p.futures_m[i] = future.size() == static_cast<size_t>(steps) ? future : std::vector<Vec2>{};
+        any |= !p.futures_m[i].empty();
+      }
+      apply_context(p.scene, params.context);
+      if (any) kept.push_back(std::move(p));
+    }
+    EvaluationTable t = evaluate_problems(kept, protocol.step_s, predictors, params);
+    rows.push_back({std::string(name) + " RGB-D (" + backend + ")", std::move(t), w.mean_error_m,
+                    w.perceived_samples, w.truth_samples});
+  }
+  if (o.json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Row& r : rows) {
+      nlohmann::json cells = nlohmann::json::array();
+      for (const MethodResult& m : r.table.methods)
+        for (const EvaluationCell& c : m.cells)
+          cells.push_back({{"method", m.method},
+                           {"horizon_s", c.horizon_s},
+                           {"problems", c.problems()},
+                           {"ade_m", c.agent_ade_m.mean()},
+                           {"fde_m", c.agent_fde_m.mean()}});
+      j.push_back({{"source", r.source},
+                   {"position_error_m", r.error_m},
+                   {"perceived_samples", r.samples},
+                   {"truth_samples", r.truth_samples},
+                   {"cells", cells}});
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Prediction from perceived positions (" << o.minutes << " min, " << o.walkers
+            << " walkers, Oxford-IHM-like arena), scored against the true futures; per-agent "
+               "ADE / FDE in m\n\n";
+  std::cout << std::left << std::setw(26) << "source" << std::setw(8) << "method";
+  for (const EvaluationCell& c : rows[0].table.methods[0].cells)
+    std::cout << std::right << std::setw(15) << (format_number(c.horizon_s) + " s");
+  std::cout << std::setw(10) << "problems" << std::setw(12) << "pos err m"
+            << "\n"
+            << std::fixed << std::setprecision(3);
+  for (const Row& r : rows)
+    for (const MethodResult& m : r.table.methods) {
+      std::cout << std::left << std::setw(26) << r.source << std::setw(8) << m.method << std::right;
+      for (const EvaluationCell& c : m.cells)
+        std::cout << std::setw(8) << c.agent_ade_m.mean() << " /" << std::setw(5)
+                  << std::setprecision(2) << c.agent_fde_m.mean() << std::setprecision(3);
+      std::cout << std::setw(10) << m.cells.back().problems() << std::setw(12) << r.error_m << "\n";
+    }
+  return 0;
+}
+
 }  // namespace
 
 Command add_perceive(CLI::App& root) {
@@ -214,7 +339,23 @@ Command add_perceive(CLI::App& root) {
   frame->add_option("--seed", o->seed, "random walks and render noise");
   frame->add_option("--out", o->out, "output PNG")->required();
   frame->add_flag("--labels", o->labels, "tint each person's truth pixels");
-  return {app, [o, eval]() { return eval->parsed() ? run_eval(*o) : run_frame(*o); }};
+  CLI::App* predict = app->add_subcommand(
+      "predict", "ADE/FDE of predictors fed perceived positions (static / robot camera)");
+  predict->add_option("--camera", o->predict_camera, "static, robot or both")
+      ->capture_default_str();
+  predict->add_option("--minutes", o->minutes, "simulated minutes per camera")
+      ->capture_default_str();
+  predict->add_option("--walkers", o->walkers, "people in the arena")->capture_default_str();
+  predict->add_option("--backend", o->backend,
+                      "truth, dnn or hog (default: dnn where its model files are present)");
+  predict->add_option("--detect-every", o->detect_every, "segment every N-th frame");
+  predict->add_option("--seed", o->seed, "walkers and render noise");
+  predict->add_flag("--json", o->json, "print JSON");
+  return {app, [o, eval, predict]() {
+            if (eval->parsed()) return run_eval(*o);
+            if (predict->parsed()) return run_predict(*o);
+            return run_frame(*o);
+          }};
 }
 
 }  // namespace rhap::cli

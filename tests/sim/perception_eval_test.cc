@@ -4,6 +4,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/perception/segmenter.h"
+#include "rhap/sim/perceived_walkers.h"
 #include "rhap/sim/perception_eval.h"
 
 namespace rhap::sim {
@@ -56,6 +57,26 @@ TEST(PerceptionEval, DetectingEveryThirdFrameStillTracks) {
   EXPECT_EQ(r.segmented_frames, 31);
   EXPECT_GE(r.tracks.mota(), 0.85);
   EXPECT_LE(r.tracks.motp_m(), 0.10);
+}
+
+TEST(PerceivedWalkers, TruthInterpolatesAndTheStaticCameraTracksTheWalkers) {
+  prediction::TrackRecord tr{1, {0.0, 1.0, 3.0}, {Vec2(0, 0), Vec2(1, 0), Vec2(1, 2)}};
+  Vec2 p;
+  ASSERT_TRUE(truth_at(tr, 0.5, 1.5, &p));
+  EXPECT_NEAR((p - Vec2(0.5, 0)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(truth_at(tr, 2.0, 1.5, &p));  // across a 2 s gap
+  EXPECT_FALSE(truth_at(tr, 3.5, 1.5, &p));  // after the last sample
+  PerceivedWalkersParams params;
+  params.duration_s = 15.0;
+  params.camera_hz = 5.0;
+  const PerceivedWalkers w = record_perceived_walkers(params);
+  EXPECT_EQ(w.frames, 76);
+  EXPECT_EQ(w.truth.tracks.size(), 2u);
+  EXPECT_GT(w.perceived_samples, 0.5 * w.truth_samples);
+  EXPECT_LT(w.mean_error_m, 0.15);
+  for (const auto& t : w.perceived.tracks) EXPECT_TRUE(t.id == 1 || t.id == 2);
+  params.walkers = 0;
+  EXPECT_THROW(record_perceived_walkers(params), Error);
 }
 
 }  // namespace

@@ -45,8 +45,14 @@ PerceptionEvalResult evaluate_perception(const PerceptionSequence& seq,
     for (uint16_t label : frame.truth_instances.data)
       if (label) ++visible[label - 1];
     std::vector<perception::MotObject> gt, hyp;
-    for (const PersonTruth& p : people)
-      if (visible[p.id] >= params.min_visible_pixels) gt.push_back({p.id, p.position_m});
+    const Vec3 eye = frame.map_T_camera->translation();
+    for (const PersonTruth& p : people) {
+      const double range = (Vec3(p.position_m.x(), p.position_m.y(), 1.0) - eye).norm();
+      const bool in_range =
+          !params.render.depth.enabled || range <= params.render.depth.max_range_m;
+      if (visible[p.id] >= params.min_visible_pixels && in_range)
+        gt.push_back({p.id, p.position_m});
+    }
     for (const perception::PersonTrack& tr : step.tracks) {
       hyp.push_back({tr.id, tr.position_m});
       r.perceived.push_back({t, tr.id, tr.position_m});
