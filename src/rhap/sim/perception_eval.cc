@@ -1,5 +1,6 @@
 #include "rhap/sim/perception_eval.h"
 
+#include <cmath>
 #include <map>
 
 #include "rhap/core/error.h"
@@ -40,19 +41,19 @@ PerceptionEvalResult evaluate_perception(const PerceptionSequence& seq,
                params.seed * 1000003ull + static_cast<uint64_t>(k));
     render_ms.push_back(sw.elapsed_ms());
     const perception::PerceptionStep step = perception.process(frame);
-    // Visible people are the ground truth.
-    std::map<int, int> visible;
-    for (uint16_t label : frame.truth_instances.data)
-      if (label) ++visible[label - 1];
+    // Visible people with depth are the ground truth.
+    std::map<int, int> visible, with_depth;
+    for (size_t i = 0; i < frame.truth_instances.data.size(); ++i)
+      if (const uint16_t label = frame.truth_instances.data[i]) {
+        ++visible[label - 1];
+        const float z = frame.depth_m.data[i];
+        with_depth[label - 1] += std::isfinite(z) && z > 0.0f;
+      }
     std::vector<perception::MotObject> gt, hyp;
-    const Vec3 eye = frame.map_T_camera->translation();
-    for (const PersonTruth& p : people) {
-      const double range = (Vec3(p.position_m.x(), p.position_m.y(), 1.0) - eye).norm();
-      const bool in_range =
-          !params.render.depth.enabled || range <= params.render.depth.max_range_m;
-      if (visible[p.id] >= params.min_visible_pixels && in_range)
+    for (const PersonTruth& p : people)
+      if (visible[p.id] >= params.min_visible_pixels &&
+          with_depth[p.id] >= params.min_visible_pixels / 2)
         gt.push_back({p.id, p.position_m});
-    }
     for (const perception::PersonTrack& tr : step.tracks) {
       hyp.push_back({tr.id, tr.position_m});
       r.perceived.push_back({t, tr.id, tr.position_m});

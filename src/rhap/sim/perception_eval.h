@@ -4,9 +4,9 @@
 // perception cycle (perception/person_perception.h) and both the tracks (with identities) and the
 // raw per-frame detections (no identities — the paper's protocol, which did not track) are
 // matched to the people who are visible: a person is ground truth in a frame when at least
-// min_visible_pixels of them are the first hit and their body centre (z = 1 m) lies within the
-// depth sensor's max range (so fully occluded, out-of-view and out-of-range people — whom no
-// RGB-D method can place — are not counted as misses).
+// min_visible_pixels of them are the first hit and half that many of those have a depth return
+// (so fully occluded, out-of-view and out-of-range people — whom no RGB-D method can place — are
+// not counted as misses).
 #include <functional>
 #include <string>
 
