@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "rhap/core/error.h"
 #include "rhap/io/scene.h"
 #include "rhap/perception/camera.h"
@@ -398,7 +400,14 @@ TEST(RenderPersonBody, FitsItsCylinderWithHumanProportions) {
                     point(sh.centre_m + sh.map_R_box * sgn.cwiseProduct(sh.half_extents_m), 0, 0);
                   }
                 } else if constexpr (std::is_same_v<T, Ellipsoid>) {
-                  point(sh.centre_m, sh.semi_axes_m.maxCoeff(), sh.semi_axes_m.maxCoeff());
+                  // Exact extents from the support function √(uᵀ A u), A = R S² Rᵀ: along z
+                  // √A_zz; horizontally at most √λ_max of A's x-y block.
+                  const Eigen::Matrix3d A = sh.map_R_axes *
+                                            sh.semi_axes_m.cwiseAbs2().asDiagonal() *
+                                            sh.map_R_axes.transpose();
+                  const Eigen::Matrix2d Axy = A.topLeftCorner<2, 2>();
+                  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Axy);
+                  point(sh.centre_m, std::sqrt(eig.eigenvalues().maxCoeff()), std::sqrt(A(2, 2)));
                 }
               },
               s.shape);

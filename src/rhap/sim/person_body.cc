@@ -21,40 +21,126 @@ uint64_t mix(uint64_t x) {  // splitmix64 finaliser
   return x ^ (x >> 31);
 }
 
-// Reference body (height 1.75 m) in the body frame: x forward, y left, z up, metres.
+// Reference body (height 1.75 m) in the body frame: x forward, y left, z up, metres. Sizes are
+// those of a clothed adult (trunk ≈ 0.35 m wide at the chest, 0.23 m deep; shoulders with arms
+// ≈ 0.5 m wide), so that the silhouette reads as a person and not as a stick figure.
 struct Dims {
-  double hip_z = 0.91, hip_y = 0.09;
-  double thigh = 0.42, shin = 0.42, thigh_r = 0.068, shin_r = 0.052;
-  double ankle_z = 0.07;  // ankle height above the sole with a straight leg
-  Vec3 shoe_half{0.11, 0.042, 0.035};
-  double shoe_forward = 0.035;  // shoe centre ahead of the ankle
-  Vec3 pelvis_c{0.0, 0.0, 0.925}, pelvis_half{0.10, 0.16, 0.075};
-  Vec3 torso_c{0.0, 0.0, 1.20}, torso_half{0.10, 0.16, 0.215};
-  double shoulder_z = 1.40, shoulder_half = 0.145, shoulder_r = 0.07;  // width 0.43 m
-  double arm_y = 0.18, upper_arm = 0.29, forearm = 0.25, arm_r = 0.042, forearm_r = 0.036;
-  double hand_r = 0.042, abduction_rad = 0.06, elbow_rest_rad = 0.15, elbow_swing_rad = 0.3;
-  double neck_z0 = 1.43, neck_z1 = 1.53, neck_r = 0.05;
-  Vec3 head_c{0.01, 0.0, 1.635}, head_semi{0.10, 0.078, 0.115};     // 0.23 m tall
-  Vec3 hair_c{-0.005, 0.0, 1.665}, hair_semi{0.105, 0.085, 0.095};  // covers the forehead
+  double hip_z = 0.91, hip_y = 0.092;
+  double thigh = 0.42, shin = 0.42, shin_r = 0.057;
+  Vec3 thigh_semi{0.082, 0.078, 0.25};  // ellipsoid along the thigh: tapers to the knee
+  Vec3 calf_semi{0.066, 0.062, 0.15};   // ellipsoid on the upper shin, slightly behind it
+  double ankle_z = 0.075;               // ankle height above the sole with a straight leg
+  Vec3 sole_half{0.125, 0.046, 0.012};
+  Vec3 shoe_semi{0.118, 0.046, 0.042};  // shoe upper (ellipsoid) on the sole
+  double shoe_forward = 0.04;           // shoe centre ahead of the ankle
+  Vec3 hips_c{0.0, 0.0, 0.935}, hips_semi{0.108, 0.162, 0.11};
+  Vec3 belt_c{0.0, 0.0, 1.0}, belt_semi{0.106, 0.152, 0.022};
+  Vec3 waist_c{0.004, 0.0, 1.07}, waist_semi{0.104, 0.152, 0.165};
+  Vec3 chest_c{0.0, 0.0, 1.265}, chest_semi{0.118, 0.172, 0.2};
+  double shoulder_z = 1.405, shoulder_half = 0.15, shoulder_r = 0.06;  // sloping
+  double deltoid_y = 0.182, deltoid_r = 0.056;
+  double arm_y = 0.19, upper_arm = 0.29, forearm = 0.25, arm_r = 0.051, forearm_r = 0.041;
+  Vec3 hand_semi{0.044, 0.021, 0.085};  // across the palm, thickness, along the hand
+  double abduction_rad = 0.07, elbow_rest_rad = 0.15, elbow_swing_rad = 0.3;
+  double forearm_adduction_rad = 0.05;  // forearms hang a little back towards the thighs
+  Vec3 collar_c{0.01, 0.0, 1.455}, collar_semi{0.072, 0.082, 0.026};
+  double neck_z0 = 1.43, neck_z1 = 1.545, neck_r = 0.054, neck_x = 0.008;
+  Vec3 head_c{0.012, 0.0, 1.635}, head_semi{0.098, 0.079, 0.115};  // 0.23 m tall
+  Vec3 jaw_c{0.03, 0.0, 1.583}, jaw_semi{0.074, 0.066, 0.06};
+  Vec3 hair_c{-0.006, 0.0, 1.663}, hair_semi{0.106, 0.086, 0.092};  // the crown
+  Vec3 back_hair_c{-0.035, 0.0, 1.625}, back_hair_semi{0.08, 0.084, 0.1};
+  Vec3 long_hair_c{-0.05, 0.0, 1.55}, long_hair_semi{0.07, 0.094, 0.15};
+  // Facial features, on the face (x ≈ 0.11): eyes, brows, nose, mouth, ears.
+  double eye_z = 1.648, eye_y = 0.033;
+  Vec3 eye_semi{0.012, 0.015, 0.0085};
+  double brow_z = 1.668;
+  Vec3 brow_semi{0.01, 0.022, 0.0055};
+  Vec3 nose_c{0.106, 0.0, 1.622}, nose_semi{0.024, 0.013, 0.03};
+  Vec3 mouth_c{0.1, 0.0, 1.588}, mouth_semi{0.012, 0.024, 0.0075};
+  Vec3 ear_semi{0.02, 0.012, 0.03};
 };
+
+// Radial half-width of a shape about the body axis (x = y = 0) and its z range.
+struct Extent {
+  double radial, z_lo, z_hi;
+};
+Extent extent_of(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> Extent {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, OrientedBox>) {
+          Extent e{0.0, INFINITY, -INFINITY};
+          for (int i = 0; i < 8; ++i) {
+            const Vec3 sgn((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1);
+            const Vec3 p = s.centre_m + s.map_R_box * sgn.cwiseProduct(s.half_extents_m);
+            e.radial = std::max(e.radial, p.template head<2>().norm());
+            e.z_lo = std::min(e.z_lo, p.z()), e.z_hi = std::max(e.z_hi, p.z());
+          }
+          return e;
+        } else if constexpr (std::is_same_v<T, Capsule>) {
+          return {std::max(s.a_m.template head<2>().norm(), s.b_m.template head<2>().norm()) +
+                      s.radius_m,
+                  std::min(s.a_m.z(), s.b_m.z()) - s.radius_m,
+                  std::max(s.a_m.z(), s.b_m.z()) + s.radius_m};
+        } else if constexpr (std::is_same_v<T, Ellipsoid>) {
+          // Support function: the extent along unit u is √(uᵀ A u), A = R S² Rᵀ.
+          const Eigen::Matrix3d A =
+              s.map_R_axes * s.semi_axes_m.cwiseAbs2().asDiagonal() * s.map_R_axes.transpose();
+          const double tr = A(0, 0) + A(1, 1), det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+          const double lmax = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+          const double rz = std::sqrt(A(2, 2));
+          return {s.centre_m.template head<2>().norm() + std::sqrt(lmax), s.centre_m.z() - rz,
+                  s.centre_m.z() + rz};
+        } else {
+          return {s.centre_xy_m.norm() + s.radius_m, s.base_z_m, s.base_z_m + s.height_m};
+        }
+      },
+      shape);
+}
+
+// A rotation whose third column is the unit vector `axis` and whose second column is as close to
+// `side` as possible (for limb ellipsoids: long axis along the bone, thin axis sideways).
+Eigen::Matrix3d along(const Vec3& axis, const Vec3& side = Vec3::UnitY()) {
+  const Vec3 z = axis.normalized();
+  Vec3 y = side - side.dot(z) * z;
+  if (y.norm() < 1e-9) y = z.unitOrthogonal();
+  y.normalize();
+  Eigen::Matrix3d R;
+  R.col(0) = y.cross(z);
+  R.col(1) = y;
+  R.col(2) = z;
+  return R;
+}
 
 struct Pose {
   std::vector<Solid> parts;                   // in the body frame, unscaled
   double leg_extent = 0.0, arm_extent = 0.0;  // max horizontal distance from the axis
 };
 
-double radial(const Vec3& p) { return p.head<2>().norm(); }
+Colour scaled(const Colour& c, float k) { return {c.r * k, c.g * k, c.b * k}; }
+Colour mixed(const Colour& a, const Colour& b, float t) {
+  return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)};
+}
 
 Pose build(const RenderPerson& person, double leg_scale, double arm_scale, double knee_scale,
            const BodyParams& bp) {
   const Dims d;
   Pose pose;
   const uint16_t label = static_cast<uint16_t>(person.id + 1);
-  auto add = [&](Shape s, const Colour& c) {
+  enum Group { kTrunk, kLeg, kArm };
+  auto add = [&](Shape s, const Colour& c, Group g = kTrunk,
+                 Material::Pattern pattern = Material::Pattern::kPlain) {
     Material m;
     m.albedo = c;
+    m.pattern = pattern;
+    m.wrap = 0.5f;
+    const double r = extent_of(s).radial;
+    if (g == kLeg) pose.leg_extent = std::max(pose.leg_extent, r);
+    if (g == kArm) pose.arm_extent = std::max(pose.arm_extent, r);
     pose.parts.push_back(Solid{std::move(s), m, label});
   };
+  const auto kCloth = Material::Pattern::kCloth;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const double phi = person.gait_phase_rad;
   const double hip_amp = bp.hip_amplitude_rad * leg_scale;
   const double arm_amp = bp.arm_amplitude_rad * arm_scale;
@@ -62,12 +148,13 @@ Pose build(const RenderPerson& person, double leg_scale, double arm_scale, doubl
 
   // Legs: hip flexion h = A·sin ψ, knee flexion in swing (hip moving forward, cos ψ > 0).
   Vec3 ankle[2], knee[2], hip[2];
-  double lowest = INFINITY;
+  double lowest = INFINITY, hs[2], ks[2];
   for (int s = 0; s < 2; ++s) {
     const double side = s == 0 ? 1.0 : -1.0;  // left, right
     const double psi = phi + (s == 0 ? 0.0 : M_PI);
     const double h = hip_amp * std::sin(psi);
     const double k = 0.04 + knee_amp * std::max(0.0, std::cos(psi + 0.6));
+    hs[s] = h, ks[s] = k;
     hip[s] = Vec3(0.0, side * d.hip_y, d.hip_z);
     knee[s] = hip[s] + d.thigh * Vec3(std::sin(h), 0.0, -std::cos(h));
     ankle[s] = knee[s] + d.shin * Vec3(std::sin(h - k), 0.0, -std::cos(h - k));
@@ -75,31 +162,74 @@ Pose build(const RenderPerson& person, double leg_scale, double arm_scale, doubl
   }
   const double drop = d.ankle_z - lowest;  // the lower foot stands on the floor (≤ 0)
   const Vec3 down(0.0, 0.0, drop);
+  const Colour sole = scaled(person.shoes, 0.6f);
   for (int s = 0; s < 2; ++s) {
-    add(Capsule{hip[s] + down, knee[s] + down, d.thigh_r}, person.trousers);
-    add(Capsule{knee[s] + down, ankle[s] + down, d.shin_r}, person.trousers);
-    OrientedBox shoe;
-    shoe.centre_m = ankle[s] + down + Vec3(d.shoe_forward, 0.0, -d.ankle_z + d.shoe_half.z());
-    shoe.half_extents_m = d.shoe_half;
-    add(shoe, person.shoes);
-    for (const Vec3& p : {knee[s], ankle[s]})
-      pose.leg_extent = std::max(pose.leg_extent, radial(p) + d.thigh_r);
-    const Vec3 c = shoe.centre_m;
-    pose.leg_extent =
-        std::max(pose.leg_extent,
-                 Vec2(std::abs(c.x()) + d.shoe_half.x(), std::abs(c.y()) + d.shoe_half.y()).norm());
+    const Vec3 thigh_dir = (knee[s] - hip[s]).normalized();
+    const Vec3 shin_dir = (ankle[s] - knee[s]).normalized();
+    add(Ellipsoid{0.5 * (hip[s] + knee[s]) + down + Vec3(0.0, 0.0, 0.02), along(thigh_dir),
+                  d.thigh_semi},
+        person.trousers, kLeg, kCloth);
+    add(Capsule{knee[s] + down, ankle[s] + down, d.shin_r}, person.trousers, kLeg, kCloth);
+    add(Ellipsoid{knee[s] + down + 0.3 * d.shin * shin_dir -
+                      0.012 * Vec3(std::cos(hs[s] - ks[s]), 0.0, std::sin(hs[s] - ks[s])),
+                  along(shin_dir), d.calf_semi},
+        person.trousers, kLeg, kCloth);
+    // Shoe: a flat sole on the floor (the foot stays flat) and a rounded upper.
+    const Vec3 a = ankle[s] + down;
+    const double sole_z = a.z() - d.ankle_z;
+    OrientedBox sole_box;
+    sole_box.centre_m = Vec3(a.x() + d.shoe_forward, a.y(), sole_z + d.sole_half.z());
+    sole_box.half_extents_m = d.sole_half;
+    add(sole_box, sole, kLeg);
+    add(Ellipsoid{Vec3(a.x() + d.shoe_forward - 0.005, a.y(), sole_z + d.shoe_semi.z() + 0.004), I,
+                  d.shoe_semi},
+        person.shoes, kLeg);
   }
 
-  // Trunk, neck, head.
-  add(OrientedBox{d.pelvis_c + down, Eigen::Matrix3d::Identity(), d.pelvis_half}, person.trousers);
-  add(OrientedBox{d.torso_c + down, Eigen::Matrix3d::Identity(), d.torso_half}, person.shirt);
-  add(Capsule{Vec3(0.0, -d.shoulder_half, d.shoulder_z) + down,
-              Vec3(0.0, d.shoulder_half, d.shoulder_z) + down, d.shoulder_r},
-      person.shirt);
-  add(Capsule{Vec3(0.0, 0.0, d.neck_z0) + down, Vec3(0.0, 0.0, d.neck_z1) + down, d.neck_r},
-      person.skin);
-  add(Ellipsoid{d.head_c + down, Eigen::Matrix3d::Identity(), d.head_semi}, person.skin);
-  add(Ellipsoid{d.hair_c + down, Eigen::Matrix3d::Identity(), d.hair_semi}, person.hair);
+  // Trunk: hips, belt, waist, chest, shoulders; collar, neck, head with face and hair.
+  add(Ellipsoid{d.hips_c + down, I, d.hips_semi}, person.trousers, kTrunk, kCloth);
+  add(Ellipsoid{d.belt_c + down, I, d.belt_semi}, rgb255(45, 32, 24));
+  add(Ellipsoid{d.waist_c + down, I, d.waist_semi}, person.shirt, kTrunk, kCloth);
+  add(Ellipsoid{d.chest_c + down, I, d.chest_semi}, person.shirt, kTrunk, kCloth);
+  for (double side : {1.0, -1.0})  // from the base of the neck, sloping down to the shoulder
+    add(Capsule{Vec3(0.0, 0.0, d.shoulder_z + 0.035) + down,
+                Vec3(0.0, side * d.shoulder_half, d.shoulder_z - 0.005) + down, d.shoulder_r},
+        person.shirt, kTrunk, kCloth);
+  for (double side : {1.0, -1.0})
+    add(Capsule{Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down,
+                Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down, d.deltoid_r},
+        person.shirt, kTrunk, kCloth);
+  add(Ellipsoid{d.collar_c + down, I, d.collar_semi},
+      mixed(person.shirt, rgb255(235, 235, 230), 0.35f));
+  add(Capsule{Vec3(d.neck_x, 0.0, d.neck_z0) + down, Vec3(d.neck_x, 0.0, d.neck_z1) + down,
+              d.neck_r},
+      scaled(person.skin, 0.93f));
+  add(Ellipsoid{d.head_c + down, I, d.head_semi}, person.skin);
+  add(Ellipsoid{d.jaw_c + down, I, d.jaw_semi}, person.skin);
+  add(Ellipsoid{d.hair_c + down, I, d.hair_semi}, person.hair, kTrunk, kCloth);
+  add(Ellipsoid{d.back_hair_c + down, I, d.back_hair_semi}, person.hair, kTrunk, kCloth);
+  if (person.long_hair)  // down the back of the head to the shoulders, framing the face
+    add(Ellipsoid{d.long_hair_c + down, I, d.long_hair_semi}, person.hair, kTrunk, kCloth);
+  // Features sit on the head ellipsoid's surface, sunk half their depth.
+  auto on_face = [&](double y, double z) {
+    const Vec3 q = Vec3(0.0, y, z) - d.head_c;
+    const double f =
+        1.0 - std::pow(q.y() / d.head_semi.y(), 2) - std::pow(q.z() / d.head_semi.z(), 2);
+    return Vec3(d.head_c.x() + d.head_semi.x() * std::sqrt(std::max(0.0, f)), y, z);
+  };
+  const Colour eye = rgb255(38, 28, 26), brow = scaled(person.hair, 0.8f);
+  const Colour lips = mixed(person.skin, rgb255(120, 50, 50), 0.45f);
+  for (double side : {1.0, -1.0}) {
+    add(Ellipsoid{on_face(side * d.eye_y, d.eye_z) - Vec3(0.006, 0.0, 0.0) + down, I, d.eye_semi},
+        eye);
+    add(Ellipsoid{on_face(side * d.eye_y, d.brow_z) - Vec3(0.004, 0.0, 0.0) + down, I, d.brow_semi},
+        brow);
+    add(Ellipsoid{Vec3(d.head_c.x() - 0.01, side * d.head_semi.y(), d.head_c.z() - 0.01) + down, I,
+                  d.ear_semi},
+        scaled(person.skin, 0.92f));
+  }
+  add(Ellipsoid{d.nose_c + down, I, d.nose_semi}, person.skin);
+  add(Ellipsoid{on_face(0.0, d.mouth_c.z()) - Vec3(0.005, 0.0, 0.0) + down, I, d.mouth_semi}, lips);
 
   // Arms swing opposite to the leg of their side; the elbow flexes more in the forward swing.
   for (int s = 0; s < 2; ++s) {
@@ -109,18 +239,18 @@ Pose build(const RenderPerson& person, double leg_scale, double arm_scale, doubl
     const double e =
         d.elbow_rest_rad + d.elbow_swing_rad * arm_scale * std::max(0.0, std::sin(-psi));
     const double ab = d.abduction_rad;
+    const double ab2 = ab - d.forearm_adduction_rad;
     const Vec3 shoulder(0.0, side * d.arm_y, d.shoulder_z);
     const Vec3 u1 = Vec3(std::sin(a), side * std::sin(ab), -std::cos(a)).normalized();
     const Vec3 elbow = shoulder + d.upper_arm * u1;
-    const Vec3 u2 = Vec3(std::sin(a + e), side * std::sin(ab), -std::cos(a + e)).normalized();
+    const Vec3 u2 = Vec3(std::sin(a + e), side * std::sin(ab2), -std::cos(a + e)).normalized();
     const Vec3 wrist = elbow + d.forearm * u2;
-    const Vec3 hand = wrist + 0.5 * d.hand_r * u2;
-    add(Capsule{shoulder + down, elbow + down, d.arm_r}, person.shirt);
+    const Vec3 hand = wrist + (d.hand_semi.z() - 0.01) * u2;
+    add(Capsule{shoulder + down, elbow + down, d.arm_r}, person.shirt, kArm, kCloth);
     add(Capsule{elbow + down, wrist + down, d.forearm_r},
-        person.long_sleeves ? person.shirt : person.skin);
-    add(Ellipsoid{hand + down, Eigen::Matrix3d::Identity(), Vec3::Constant(d.hand_r)}, person.skin);
-    pose.arm_extent = std::max({pose.arm_extent, radial(elbow) + d.arm_r,
-                                radial(wrist) + d.forearm_r, radial(hand) + d.hand_r});
+        person.long_sleeves ? person.shirt : person.skin, kArm,
+        person.long_sleeves ? kCloth : Material::Pattern::kPlain);
+    add(Ellipsoid{hand + down, along(u2, Vec3(0.0, side, 0.0)), d.hand_semi}, person.skin, kArm);
   }
   return pose;
 }
@@ -134,11 +264,13 @@ Vec3 to_map(const Vec3& p_body, double scale, const Eigen::Matrix3d& R, const Ve
 RenderPerson person_with_colours(int id, const Vec2& position_m, double heading_rad,
                                  double speed_mps, double gait_phase_rad) {
   static const Colour kShirts[] = {
-      rgb255(60, 90, 160),  rgb255(170, 40, 45),  rgb255(40, 120, 70),  rgb255(230, 230, 225),
-      rgb255(30, 30, 35),   rgb255(200, 150, 40), rgb255(110, 60, 130), rgb255(90, 150, 190),
-      rgb255(200, 100, 60), rgb255(120, 120, 125)};
-  static const Colour kTrousers[] = {rgb255(40, 44, 60),    rgb255(30, 30, 32), rgb255(70, 85, 120),
-                                     rgb255(150, 130, 100), rgb255(90, 90, 95), rgb255(60, 50, 40)};
+      rgb255(60, 90, 160),  rgb255(170, 40, 45),   rgb255(40, 120, 70),   rgb255(230, 230, 225),
+      rgb255(30, 30, 35),   rgb255(200, 150, 40),  rgb255(110, 60, 130),  rgb255(90, 150, 190),
+      rgb255(200, 100, 60), rgb255(120, 120, 125), rgb255(205, 185, 150), rgb255(120, 35, 48),
+      rgb255(95, 100, 55),  rgb255(215, 150, 160), rgb255(35, 45, 85),    rgb255(240, 240, 236)};
+  static const Colour kTrousers[] = {
+      rgb255(40, 44, 60), rgb255(30, 30, 32), rgb255(70, 85, 120), rgb255(150, 130, 100),
+      rgb255(90, 90, 95), rgb255(60, 50, 40), rgb255(55, 70, 105), rgb255(175, 160, 130)};
   static const Colour kSkin[] = {rgb255(236, 192, 160), rgb255(224, 172, 140),
                                  rgb255(198, 140, 100), rgb255(150, 100, 70), rgb255(105, 70, 50)};
   static const Colour kHair[] = {rgb255(40, 30, 25), rgb255(90, 60, 35), rgb255(20, 20, 20),
@@ -155,6 +287,7 @@ RenderPerson person_with_colours(int id, const Vec2& position_m, double heading_
   p.skin = kSkin[(h >> 24) % std::size(kSkin)];
   p.hair = kHair[(h >> 32) % std::size(kHair)];
   p.long_sleeves = ((h >> 40) & 3) == 0;
+  p.long_hair = ((h >> 58) % 3) == 0;
   p.height_m = 1.62 + 0.26 * static_cast<double>((h >> 44) % 1000) / 1000.0;
   return p;
 }

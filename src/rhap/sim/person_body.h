@@ -1,13 +1,18 @@
 #pragma once
 // An articulated-looking person for the synthetic RGB-D renderer, built from convex solids
-// (render_world.h) in a body frame (x forward along heading, y left, z up) scaled by height/1.75:
-// head + hair (ellipsoids, head ≈ 0.23 m tall), neck, torso and pelvis (boxes, shoulders ≈ 0.45 m
-// wide via a shoulder capsule), arms (upper arm, forearm, hand), legs (thigh, shin, shoe) with the
-// hip joint at ≈ 0.52·height. Walking with gait phase φ: left hip flexion A·sin φ, right
-// A·sin(φ + π), knee flexion in swing, arms swinging opposite to the legs; the amplitude grows with
-// speed (A = amplitude·min(1, speed/reference_speed)) and is reduced until every part lies inside
-// the person's collision cylinder (radius footprint_radius_m), so that truth labels never leave it.
-// Gait phase advances by 2π per stride (two steps): φ += 2π·speed·dt / stride_length_m.
+// (render_world.h) in a body frame (x forward along heading, y left, z up) scaled by height/1.75,
+// with the volumes of a clothed adult so that a COCO person detector (the dnn back-end) takes it
+// for one: head (ellipsoid, ≈ 0.23 m tall, with a jaw) with eyes, brows, nose, mouth and ears,
+// hair crown and back; collar and neck; chest and waist (ellipsoids ≈ 0.35 m wide, 0.23 m deep),
+// sloping shoulders and deltoids; a belt; hips; arms a little away from the body (upper arm,
+// forearm in shirt or skin colour, flat hand); legs with tapering thighs (ellipsoids), shins and
+// calves; shoes (sole box and rounded upper). Clothing, hair and trousers use the renderer's cloth
+// texture, all parts its soft (wrapped) lighting. The hip joint is at ≈ 0.52·height. Walking with
+// gait phase φ: left hip flexion A·sin φ, right A·sin(φ + π), knee flexion in swing, arms
+// swinging opposite to the legs; the amplitude grows with speed (A = amplitude·min(1,
+// speed/reference_speed)) and is reduced until every part lies inside the person's collision
+// cylinder (radius footprint_radius_m), so that truth labels never leave it. Gait phase advances
+// by 2π per stride (two steps): φ += 2π·speed·dt / stride_length_m.
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +35,7 @@ struct RenderPerson {
   Colour hair = rgb255(60, 40, 28);
   Colour shoes = rgb255(30, 30, 32);
   bool long_sleeves = false;  // forearms in shirt colour (else skin)
+  bool long_hair = false;     // hair down to the shoulders (else short)
 };
 
 struct BodyParams {
@@ -42,8 +48,8 @@ struct BodyParams {
   double max_height_m = 1.99;        // taller people are refused (the cylinder is 2.0 m)
 };
 
-// A person whose clothing, skin and hair colours, sleeves and height (in [1.62, 1.88] m) vary by
-// id (deterministic: a hash of the id picks from palettes); the pose is as given.
+// A person whose clothing, skin and hair colours, sleeves, hair length and height (in [1.62, 1.88]
+// m) vary by id (deterministic: a hash of the id picks from palettes); the pose is as given.
 RenderPerson person_with_colours(int id, const Vec2& position_m, double heading_rad = 0.0,
                                  double speed_mps = 0.0, double gait_phase_rad = 0.0);
 

@@ -35,6 +35,7 @@ struct Material {
   enum class Pattern {
     kPlain,  // uniform albedo
     kTiles,  // square floor tiles in map x-y: per-tile brightness jitter and darker grout lines
+    kCloth,  // fabric: smooth value noise (cloth_scale_m) plus fine grain, ± cloth_amplitude
   };
   Colour albedo;
   Pattern pattern = Pattern::kPlain;
@@ -42,6 +43,12 @@ struct Material {
   double grout_width_m = 0.008;   // kTiles: width of the lines between tiles
   float tile_jitter = 0.05f;      // kTiles: ± relative brightness change per tile
   float grout_darkening = 0.35f;  // kTiles: grout albedo = (1 − this)·albedo
+  double cloth_scale_m = 0.03;    // kCloth: cell size of the smooth noise (map frame)
+  float cloth_amplitude = 0.05f;  // kCloth: ± relative brightness change
+  // Wrapped (soft) key light: max(0, (n·l + wrap)/(1 + wrap)) instead of max(0, n·l); 0 = plain
+  // Lambert. People use 0.5 (skin and cloth scatter light round the terminator), and get the
+  // renderer's floor ambient occlusion (darker near the floor).
+  float wrap = 0.0f;
 };
 
 // Box with centre c, axes the columns of map_R_box, half side lengths half_extents_m.

@@ -352,6 +352,35 @@ double stripe_coverage(double a, double b, double period, double g) {
   return std::clamp((F(b) - F(a)) / (b - a), 0.0, 1.0);
 }
 
+// Fabric: trilinear value noise on cells of size `cell` (in [−1, 1]) plus a finer grain at a third
+// of the cell (±0.35), both hashes of the map point's cell.
+inline double lattice(int64_t i, int64_t j, int64_t k) {
+  return uniform01(mix(static_cast<uint64_t>(i) * 0x9e3779b97f4a7c15ull ^
+                       static_cast<uint64_t>(j) * 0xc2b2ae3d27d4eb4full ^
+                       static_cast<uint64_t>(k) * 0x165667b19e3779f9ull)) *
+             2.0 -
+         1.0;
+}
+float cloth_noise(const Vec3& pm, double cell) {
+  const Vec3 q = pm / cell;
+  const double fx = fast_floor(q.x()), fy = fast_floor(q.y()), fz = fast_floor(q.z());
+  const int64_t i = static_cast<int64_t>(fx), j = static_cast<int64_t>(fy),
+                k = static_cast<int64_t>(fz);
+  auto smooth = [](double t) { return t * t * (3.0 - 2.0 * t); };
+  const double tx = smooth(q.x() - fx), ty = smooth(q.y() - fy), tz = smooth(q.z() - fz);
+  double acc = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const double w =
+        ((c & 1) ? tx : 1.0 - tx) * ((c & 2) ? ty : 1.0 - ty) * ((c & 4) ? tz : 1.0 - tz);
+    acc += w * lattice(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2));
+  }
+  const Vec3 g = 3.0 * q;
+  acc += 0.35 * lattice(static_cast<int64_t>(fast_floor(g.x())),
+                        static_cast<int64_t>(fast_floor(g.y())),
+                        static_cast<int64_t>(fast_floor(g.z())) + 7777);
+  return static_cast<float>(acc);
+}
+
 struct Scene {
   const RenderWorld* world;
   const std::vector<Solid>* people_solids;
@@ -405,6 +434,7 @@ Shaded shade(const Scene& sc, const RgbParams& rp, const PinholeIntrinsics& K, c
   const Vec3 x = hit.t * d;
   Vec3 n;
   const Material* m;
+  bool person = false;
   if (hit.prim == kFloor) {
     n = sc.floor_n;
     m = &sc.world->floor_material;
@@ -412,6 +442,7 @@ Shaded shade(const Scene& sc, const RgbParams& rp, const PinholeIntrinsics& K, c
     const Prim& p = sc.prims[hit.prim];
     n = normal_at(p, x);
     m = p.material;
+    person = p.label != 0;
   }
   const Vec3 dn = d.normalized();
   double cn = n.dot(dn);
@@ -435,9 +466,22 @@ Shaded shade(const Scene& sc, const RgbParams& rp, const PinholeIntrinsics& K, c
     const double cov = cx + cy - cx * cy;
     gain *= 1.0f - m->grout_darkening * static_cast<float>(cov);
   }
-  const double lambert = std::max(0.0, n.dot(light_cam));
+  double ambient = rp.ambient;
+  if (m->pattern == Material::Pattern::kCloth || person) {
+    const Vec3 pm = sc.map_T_cam * x;
+    if (m->pattern == Material::Pattern::kCloth)
+      gain *= 1.0f + m->cloth_amplitude * cloth_noise(pm, m->cloth_scale_m);
+    if (person) {
+      // Hemispherical ambient (sky above, floor below) and occlusion by the floor near it.
+      const double nz = sc.map_T_cam.linear().row(2).dot(n);
+      ambient *= (0.8 + 0.2 * nz) * (1.0 - 0.45 * std::exp(-(pm.z() - sc.world->floor_z_m) * 12.0));
+    }
+  }
+  const double nl = n.dot(light_cam);
+  const double lambert =
+      m->wrap > 0.f ? std::max(0.0, (nl + m->wrap) / (1.0 + m->wrap)) : std::max(0.0, nl);
   const float light =
-      static_cast<float>(rp.ambient + rp.key_intensity * lambert + rp.fill_intensity * -cn) * gain;
+      static_cast<float>(ambient + rp.key_intensity * lambert + rp.fill_intensity * -cn) * gain;
   return {m->albedo.r * light, m->albedo.g * light, m->albedo.b * light};
 }
 

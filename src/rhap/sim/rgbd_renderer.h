@@ -5,9 +5,12 @@
 // z itself (not the ray length). Solids are culled per 16×16 tile by their projected bounding
 // boxes (near-plane clipped) and tested in order of their nearest depth, stopping once the best
 // hit is nearer than the next solid can be.
-// RGB: albedo·(ambient + key·max(0, n·l) + fill·(n·v)) + noise, v towards the camera (noise:
-// triangular, σ = noise_sigma); silhouette pixels (a 4-neighbour hits another solid) get the mean
-// of 4 sub-pixel rays when antialiasing.
+// RGB: albedo·pattern·(ambient + key·max(0, n·l) + fill·(n·v)) + noise, v towards the camera
+// (noise: triangular, σ = noise_sigma); materials with wrap w > 0 use max(0, (n·l + w)/(1 + w))
+// (soft light); on people (label ≠ 0) the ambient term is hemispherical, ·(0.8 + 0.2·n_z), and
+// occluded near the floor, ·(1 − 0.45·exp(−12·z/m)); patterns: floor tiles, cloth (value noise in
+// map coordinates, Material::kCloth). Silhouette pixels (a 4-neighbour hits another solid) get
+// the mean of 4 sub-pixel rays when antialiasing.
 // Depth noise, Kinect v1 / Xtion-like (Nguyen, Izadi & Lovell 2012, "Modeling Kinect sensor
 // noise for improved 3D reconstruction and tracking"): z̃ = z + σ_z·n, n ~ N(0, 1) drawn as
 // Irwin–Hall (12 uniforms − 6), with
