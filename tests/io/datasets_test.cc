@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rhap/core/error.h"
+#include "support/error_text.h"
 
 namespace rhap::io {
 namespace {
@@ -22,23 +23,6 @@ std::string write_temp(const std::string& name, const std::string& text) {
   std::ofstream(path) << text;
   return path.string();
 }
-
-// The message of the rhap::Error that f throws ("" when it does not throw).
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_ERROR_HAS(expr, text)                                              \
-  do {                                                                            \
-    const std::string msg_ = error_of([&] { (void)(expr); });                     \
-    EXPECT_NE(msg_.find(text), std::string::npos) << "message: '" << msg_ << "'"; \
-  } while (0)
 
 TEST(AtlasNdjson, ReadsTracksInFirstAppearanceOrder) {
   const std::string path = write_temp("a.ndjson",
@@ -62,7 +46,7 @@ TEST(AtlasNdjson, ReadsTracksInFirstAppearanceOrder) {
 
 TEST(AtlasNdjson, ErrorsNameFileAndLine) {
   const auto bad = [](const std::string& body) {
-    return error_of([&] { read_atlas_ndjson(write_temp("bad.ndjson", body), 0.4); });
+    return test::error_of([&] { read_atlas_ndjson(write_temp("bad.ndjson", body), 0.4); });
   };
   const std::string ok = "{\"track\": {\"f\": 1, \"p\": 1, \"x\": 0, \"y\": 0}}\n";
   EXPECT_NE(bad(ok + "{\"track\": {\"f\": 2, \"p\": 1, \"x\": 0}}").find("bad.ndjson:2"),

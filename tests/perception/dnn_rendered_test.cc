@@ -15,22 +15,12 @@
 #include "rhap/perception/dnn_segmenter.h"
 #include "rhap/sim/perception_sequences.h"
 #include "rhap/sim/rgbd_renderer.h"
+#include "support/dnn_models.h"
 
 namespace rhap::perception {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool models_present() {
-  const std::string dir = default_model_dir();
-  return fs::exists(dnn_detector_model_path(dir)) && fs::exists(dnn_selfie_model_path(dir));
-}
-
-#define SKIP_WITHOUT_MODELS()                                                             \
-  if (!models_present())                                                                  \
-  GTEST_SKIP() << "dnn models not found in " << default_model_dir()                       \
-               << " (run `make models`, or set RHAP_MODEL_DIR); the dnn back-end is not " \
-                  "tested on rendered people"
 
 struct PixelBox {
   int u0 = 1 << 30, v0 = 1 << 30, u1 = -1, v1 = -1;  // inclusive
@@ -93,7 +83,7 @@ bool eligible(const sim::RenderPerson& person, const sim::PerceptionSequence& se
 }
 
 TEST(DnnRendered, FindsPeopleInViewOnThePerceptionSequences) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested on rendered people");
   DnnSegmenter dnn;
   const double threshold = dnn.default_score_threshold();
   constexpr int kFramesPerSequence = 6;
@@ -144,7 +134,7 @@ TEST(DnnRendered, FindsPeopleInViewOnThePerceptionSequences) {
 }
 
 TEST(DnnRendered, EmptyRoomHasNoPerson) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested on rendered people");
   DnnSegmenter dnn;
   for (const sim::SequenceCamera camera :
        {sim::SequenceCamera::kRobot, sim::SequenceCamera::kStatic})

@@ -17,6 +17,8 @@
 #include "rhap/core/error.h"
 #include "rhap/perception/depth_gate.h"
 #include "rhap/perception/image_file.h"
+#include "support/dnn_models.h"
+#include "support/error_text.h"
 
 namespace rhap::perception {
 namespace {
@@ -24,22 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* const kPersonPhoto = "/usr/share/darknet/data/person.jpg";  // Debian package darknet
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_ERROR_HAS(expr, text)                                              \
-  do {                                                                            \
-    const std::string msg_ = error_of([&] { (void)(expr); });                     \
-    EXPECT_NE(msg_.find(text), std::string::npos) << "message: '" << msg_ << "'"; \
-  } while (0)
 
 fs::path temp_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "rhap_dnn_segmenter_test" / name;
@@ -51,17 +37,6 @@ fs::path temp_dir(const std::string& name) {
 void write_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
-
-bool models_present() {
-  const std::string dir = default_model_dir();
-  return fs::exists(dnn_detector_model_path(dir)) && fs::exists(dnn_selfie_model_path(dir));
-}
-
-#define SKIP_WITHOUT_MODELS()                                                             \
-  if (!models_present())                                                                  \
-  GTEST_SKIP() << "dnn models not found in " << default_model_dir()                       \
-               << " (run `make models`, or set RHAP_MODEL_DIR); the dnn back-end is not " \
-                  "tested here"
 
 // ------------------------------------------------------------------ decoding: slow oracle
 struct Maps {
@@ -346,7 +321,7 @@ TEST(DnnModelFiles, MissingFileSaysRunMakeModels) {
   const fs::path dir = temp_dir("missing");
   DnnSegmenterParams p;
   p.model_dir = dir.string();
-  const std::string msg = error_of([&] { DnnSegmenter s(p); });
+  const std::string msg = test::error_of([&] { DnnSegmenter s(p); });
   EXPECT_NE(msg.find((dir / "centernet.pb").string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("not found"), std::string::npos) << msg;
   EXPECT_NE(msg.find("make models"), std::string::npos) << msg;
@@ -361,7 +336,7 @@ TEST(DnnModelFiles, TruncatedFileIsReportedAsTruncated) {
   write_bytes(dir / "centernet.pb", std::string("\x0a\x50\x0a\x01x", 5));
   DnnSegmenterParams p;
   p.model_dir = dir.string();
-  const std::string msg = error_of([&] { DnnSegmenter s(p); });
+  const std::string msg = test::error_of([&] { DnnSegmenter s(p); });
   EXPECT_NE(msg.find((dir / "centernet.pb").string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
   write_bytes(dir / "centernet.pb", "");
@@ -376,7 +351,7 @@ TEST(DnnModelFiles, AGraphTheImporterRejectsIsReportedWithTheFile) {
   write_bytes(dir / "centernet.pb", std::string("\x0a") + char(node.size()) + node);
   DnnSegmenterParams p;
   p.model_dir = dir.string();
-  const std::string msg = error_of([&] { DnnSegmenter s(p); });
+  const std::string msg = test::error_of([&] { DnnSegmenter s(p); });
   EXPECT_NE(msg.find((dir / "centernet.pb").string()), std::string::npos) << msg;
   EXPECT_TRUE(msg.find("importer") != std::string::npos ||
               msg.find("has no layer") != std::string::npos)
@@ -387,7 +362,7 @@ TEST(DnnModelFiles, AGraphTheImporterRejectsIsReportedWithTheFile) {
 }
 
 TEST(DnnModelFiles, RealModelCutInHalfOrSwappedIsRejectedNamingTheFile) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   const fs::path dir = temp_dir("real");
   std::ifstream in(dnn_detector_model_path(default_model_dir()), std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -421,7 +396,7 @@ double box_iou(const PixelBox& a, const PixelBox& b) {
 const PixelBox kPhotoPerson{188, 100, 86, 274};
 
 TEST(DnnSegmenterModels, FindsThePersonInTheDarknetPhoto) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   if (!fs::exists(kPersonPhoto)) GTEST_SKIP() << kPersonPhoto << " missing (apt install darknet)";
   DnnSegmenter seg;
   const RgbImage rgb = read_rgb_image(kPersonPhoto);
@@ -473,7 +448,7 @@ TEST(DnnSegmenterModels, FindsThePersonInTheDarknetPhoto) {
 // beach of kite.jpg (all lower than row 480) are found and the kite in the sky (person score
 // 0.37) is not; the photos without people give no person.
 TEST(DnnSegmenterModels, DefaultThresholdSeparatesPeopleFromLookalikesInTheDarknetPhotos) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   const std::string dir = "/usr/share/darknet/data/";
   if (!fs::exists(dir + "kite.jpg")) GTEST_SKIP() << dir << " missing (apt install darknet)";
   DnnSegmenter seg;
@@ -487,7 +462,7 @@ TEST(DnnSegmenterModels, DefaultThresholdSeparatesPeopleFromLookalikesInTheDarkn
 }
 
 TEST(DnnSegmenterModels, SelfieProbabilityIsHighOnThePersonAndLowOnTheSky) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   if (!fs::exists(kPersonPhoto)) GTEST_SKIP() << kPersonPhoto << " missing (apt install darknet)";
   DnnSegmenter seg;
   const RgbImage rgb = read_rgb_image(kPersonPhoto);
@@ -504,7 +479,7 @@ TEST(DnnSegmenterModels, SelfieProbabilityIsHighOnThePersonAndLowOnTheSky) {
 }
 
 TEST(DnnSegmenterModels, DepthGatingSeparatesTwoPeopleAtDifferentDepthsInTheRealPhoto) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   if (!fs::exists(kPersonPhoto)) GTEST_SKIP() << kPersonPhoto << " missing (apt install darknet)";
   DnnSegmenter seg;
   RgbdFrame f = frame_from(read_rgb_image(kPersonPhoto), 9.0f);
@@ -519,7 +494,7 @@ TEST(DnnSegmenterModels, DepthGatingSeparatesTwoPeopleAtDifferentDepthsInTheReal
 }
 
 TEST(DnnSegmenterModels, NoPeopleInAFlatImageAndBadFramesAreRejected) {
-  SKIP_WITHOUT_MODELS();
+  SKIP_WITHOUT_DNN_MODELS("the dnn back-end is not tested here");
   DnnSegmenter seg;
   EXPECT_TRUE(seg.segment(frame_from(RgbImage(640, 480, 128), 3.0f)).empty());
   RgbdFrame bad = frame_from(RgbImage(640, 480, 128), 3.0f);
