@@ -15,6 +15,7 @@
 #include "rhap/perception/person_perception.h"
 #include "rhap/perception/static_map.h"
 #include "rhap/robot/mobile_manipulator.h"
+#include "rhap/sim/perception_eval.h"
 #include "rhap/sim/rgbd_renderer.h"
 #include "rhap/sim/walkers.h"
 
@@ -233,13 +234,10 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         perception_ms.push_back(step.segment_ms + step.localize_ms + step.track_ms);
         for (const perception::PersonTrack& tr : step.tracks)
           obs.push_back({tr.id, t, tr.position_m});
-        // How often a visible person was reported (a track within 0.5 m).
-        std::vector<int> visible(bodies.size(), 0);
-        for (uint16_t label : frame.truth_instances.data)
-          for (size_t b = 0; label && b < bodies.size(); ++b)
-            if (bodies[b].id == label - 1) ++visible[b];
+        // How often a locatable person was reported (a track within 0.5 m).
+        const std::set<int> locatable = locatable_people(frame, 300);
         for (size_t b = 0; b < bodies.size(); ++b) {
-          if (visible[b] < 300) continue;
+          if (!locatable.count(bodies[b].id)) continue;
           ++m.person_frames_visible;
           for (const perception::PersonTrack& tr : step.tracks)
             if ((tr.position_m - bodies[b].position_m).norm() <= 0.5) {

@@ -64,7 +64,7 @@ struct EpisodeMetrics {
   double plan_median_ms = 0.0;                       // re-planning cycles only
   // kRgbd sensing: frames, how often a visible person was reported, median perception time.
   int camera_frames = 0;
-  int person_frames_visible = 0;        // Σ over frames of people with ≥ 300 visible pixels
+  int person_frames_visible = 0;        // Σ over frames of locatable people (perception_eval.h)
   int person_frames_reported = 0;       // ... of those, matched by a track within 0.5 m
   double perception_median_ms = 0.0;    // render excluded: segmentation + positions + tracking
   int map_frames = 0;                   // frames integrated into the static map

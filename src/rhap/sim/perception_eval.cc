@@ -8,6 +8,20 @@
 
 namespace rhap::sim {
 
+std::set<int> locatable_people(const perception::RgbdFrame& frame, int min_pixels) {
+  std::map<int, int> visible, with_depth;
+  for (size_t i = 0; i < frame.truth_instances.data.size(); ++i)
+    if (const uint16_t label = frame.truth_instances.data[i]) {
+      ++visible[label - 1];
+      const float z = frame.depth_m.data[i];
+      with_depth[label - 1] += std::isfinite(z) && z > 0.0f;
+    }
+  std::set<int> out;
+  for (const auto& [id, n] : visible)
+    if (n >= min_pixels && with_depth[id] >= min_pixels / 2) out.insert(id);
+  return out;
+}
+
 PerceptionEvalResult evaluate_perception(const PerceptionSequence& seq,
                                          std::unique_ptr<perception::Segmenter> segmenter,
                                          const PerceptionEvalParams& params) {
@@ -41,19 +55,10 @@ PerceptionEvalResult evaluate_perception(const PerceptionSequence& seq,
                params.seed * 1000003ull + static_cast<uint64_t>(k));
     render_ms.push_back(sw.elapsed_ms());
     const perception::PerceptionStep step = perception.process(frame);
-    // Visible people with depth are the ground truth.
-    std::map<int, int> visible, with_depth;
-    for (size_t i = 0; i < frame.truth_instances.data.size(); ++i)
-      if (const uint16_t label = frame.truth_instances.data[i]) {
-        ++visible[label - 1];
-        const float z = frame.depth_m.data[i];
-        with_depth[label - 1] += std::isfinite(z) && z > 0.0f;
-      }
+    const std::set<int> locatable = locatable_people(frame, params.min_visible_pixels);
     std::vector<perception::MotObject> gt, hyp;
     for (const PersonTruth& p : people)
-      if (visible[p.id] >= params.min_visible_pixels &&
-          with_depth[p.id] >= params.min_visible_pixels / 2)
-        gt.push_back({p.id, p.position_m});
+      if (locatable.count(p.id)) gt.push_back({p.id, p.position_m});
     for (const perception::PersonTrack& tr : step.tracks) {
       hyp.push_back({tr.id, tr.position_m});
       r.perceived.push_back({t, tr.id, tr.position_m});

@@ -8,6 +8,7 @@
 // (so fully occluded, out-of-view and out-of-range people — whom no RGB-D method can place — are
 // not counted as misses).
 #include <functional>
+#include <set>
 #include <string>
 
 #include "rhap/perception/clear_mot.h"
@@ -44,6 +45,10 @@ struct PerceptionEvalResult {
   std::vector<PerceivedPoint> perceived;                           // every reported track position
   std::vector<std::pair<double, std::vector<PersonTruth>>> truth;  // per frame, all people
 };
+
+// Ids of the people a rendered frame shows well enough to be located: at least min_pixels
+// first-hit truth pixels, half that many of them with a depth return (the ground truth above).
+std::set<int> locatable_people(const perception::RgbdFrame& frame, int min_pixels);
 
 // Throws rhap::Error for bad params or a back-end that cannot be created.
 PerceptionEvalResult evaluate_perception(const PerceptionSequence& sequence,
