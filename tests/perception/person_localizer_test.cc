@@ -7,6 +7,7 @@
 #include "rhap/core/error.h"
 #include "rhap/perception/person_localizer.h"
 #include "rhap/perception/truth_segmenter.h"
+#include "support/error_text.h"
 
 namespace rhap::perception {
 namespace {
@@ -38,13 +39,44 @@ TEST(PersonLocalizer, BodyPositionIsTheMedianPixelAtTheMedianDepthPlusTheSurface
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(report.kept, 1);
   // Median pixel centre (320, 250) → optical (0, 3·10/fy, 3) → map (3, 0, 1 − 30/fy); then
-  // 0.05 m further along +x.
+  // (o_front + o_side)/2 = 0.10 m further along +x (the heading is unknown).
   const PinholeIntrinsics K = xtion_640x480();
-  EXPECT_NEAR(d[0].position_m.x(), 3.05, 1e-9);
+  EXPECT_NEAR(d[0].position_m.x(), 3.10, 1e-9);
+  EXPECT_NEAR(d[0].centre_offset_m, 0.10, 1e-12);
+  EXPECT_NEAR((d[0].view_direction - Vec2(1, 0)).norm(), 0.0, 1e-9);
   EXPECT_NEAR(d[0].position_m.y(), 3.0 * (K.cx - 320.0) / K.fx, 1e-9);
   EXPECT_NEAR(d[0].position_m.z(), 1.0 - 3.0 * (250.0 - K.cy) / K.fy, 1e-9);
   EXPECT_EQ(d[0].valid_pixels, 40 * 300);
   EXPECT_DOUBLE_EQ(d[0].median_depth_m, 3.0);
+}
+
+TEST(PersonLocalizer, AKnownHeadingSetsTheSurfaceOffsetByTheViewingAngle) {
+  const RgbdFrame f = person_frame(300, 340, 100, 400, 3.0f);
+  const LocalizerParams p;
+  const PersonDetection d = localize_people(f, TruthSegmenter().segment(f), p).at(0);
+  // o(α) = o_front·cos²α + o_side·sin²α, α between heading and the ray (+x).
+  const auto x_with = [&](double heading_rad) {
+    return position_with_heading(d, p, Vec2(std::cos(heading_rad), std::sin(heading_rad))).x();
+  };
+  EXPECT_NEAR(x_with(0.0), 3.0 + p.surface_to_centre_front_m, 1e-9);      // walking away
+  EXPECT_NEAR(x_with(M_PI), 3.0 + p.surface_to_centre_front_m, 1e-9);     // walking towards
+  EXPECT_NEAR(x_with(M_PI / 2), 3.0 + p.surface_to_centre_side_m, 1e-9);  // crossing
+  EXPECT_NEAR(x_with(M_PI / 4), 3.10, 1e-9);
+  EXPECT_NEAR(x_with(M_PI / 6), 3.0 + 0.75 * 0.07 + 0.25 * 0.13, 1e-9);
+  // Only the offset along the ray changes.
+  const Vec3 side = position_with_heading(d, p, Vec2(0, 1));
+  EXPECT_DOUBLE_EQ(side.y(), d.position_m.y());
+  EXPECT_DOUBLE_EQ(side.z(), d.position_m.z());
+  // A zero heading is unknown: the position as localised.
+  EXPECT_NEAR((position_with_heading(d, p, Vec2::Zero()) - d.position_m).norm(), 0.0, 1e-12);
+  // Head mode: no body offset to change.
+  LocalizerParams head = p;
+  head.head_mode = true;
+  const PersonDetection h = localize_people(f, TruthSegmenter().segment(f), head).at(0);
+  EXPECT_EQ(position_with_heading(h, head, Vec2(0, 1)), h.position_m);
+  LocalizerParams bad = p;
+  bad.surface_to_centre_side_m = -0.1;
+  EXPECT_ERROR_HAS(bad.validate(), "surface_to_centre_side_m");
 }
 
 TEST(PersonLocalizer, HeadModeUsesTheTopTenPercentAndTheOffsetAlongTheRay) {
@@ -146,10 +178,11 @@ TEST(PersonLocalizer, AMaskCutByTheImageBorderIsPlacedFromItsInnerEdge) {
   EXPECT_TRUE(d[0].cut_by_border);
   // The true axis is at u = 640 → map y = −3·(640 − cx)/fx (image right is map −y).
   const double y_true = -3.0 * (centre_u - K.cx) / K.fx;
-  // Within 5 cm (the inner edge is the 5th percentile column; the surface offset runs along
-  // the slanted ray).
-  EXPECT_NEAR(d[0].position_m.y(), y_true, 0.05);
-  EXPECT_NEAR(d[0].position_m.x(), 3.05, 0.01);
+  // Without the surface offset (it runs along the slanted ray): on the true axis within 2 cm
+  // (the inner edge is the 5th percentile column), at the mask's depth.
+  const Vec2 surface = d[0].position_m.head<2>() - d[0].centre_offset_m * d[0].view_direction;
+  EXPECT_NEAR(surface.y(), y_true, 0.02);
+  EXPECT_NEAR(surface.x(), 3.0, 1e-9);
   // Never treated as cut, the median column lies a quarter body (0.11 m) inside; cut but
   // without the half-width shift, the inner edge lies half a body inside.
   LocalizerParams p;

@@ -11,6 +11,7 @@
 #include "rhap/perception/assignment.h"
 #include "rhap/perception/clear_mot.h"
 #include "rhap/perception/person_tracker.h"
+#include "support/error_text.h"
 
 namespace rhap::perception {
 namespace {
@@ -115,6 +116,32 @@ TEST(PersonTracker, ConfirmsAfterHitsAndForgetsUnseenTracks) {
   EXPECT_TRUE(tracker.tracks().empty());  // unseen 1.1 s: gone
   const std::vector<int> ids = tracker.update(1.4, {Vec2(1, 1)});
   EXPECT_EQ(ids[0], 1);  // a new identity
+}
+
+TEST(PersonTracker, RefinedMeasurementsUseTheMatchedTracksVelocity) {
+  PersonTracker tracker;
+  std::vector<Vec2> velocities;
+  int calls = 0;
+  // Matched detections are refined with the track's predicted velocity; births are not.
+  const PersonTracker::Refine shift = [&](int j, const Vec2& v) {
+    ++calls;
+    velocities.push_back(v);
+    EXPECT_EQ(j, 0);
+    return Vec2(0.1 * tracker.tracks().size(), 5.0);  // far outside the gate: used anyway
+  };
+  tracker.update(0.0, {Vec2(0, 0)}, shift);
+  EXPECT_EQ(calls, 0);  // a birth
+  for (int k = 1; k <= 10; ++k) tracker.update(0.1 * k, {Vec2(0.1 * k, 0)});
+  tracker.update(1.1, {Vec2(1.1, 0)}, shift);
+  ASSERT_EQ(calls, 1);
+  EXPECT_NEAR(velocities[0].x(), 1.0, 0.1);
+  EXPECT_NEAR(velocities[0].y(), 0.0, 0.1);
+  // The update moved towards the refined measurement (y = 5), not the raw one (y = 0).
+  EXPECT_GT(tracker.tracks()[0].position_m.y(), 1.0);
+  EXPECT_EQ(tracker.tracks_started(), 1);
+  const PersonTracker::Refine nan = [](int, const Vec2&) { return Vec2(NAN, 0); };
+  const Vec2 near = tracker.tracks()[0].position_m;
+  EXPECT_ERROR_HAS(tracker.update(1.2, {near}, nan), "refined detection 0");
 }
 
 TEST(PersonTracker, RejectsBadInput) {

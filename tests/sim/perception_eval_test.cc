@@ -34,7 +34,7 @@ TEST(PerceptionSequence, ScriptedPeopleWalkTheirPolylinesBackAndForth) {
 }
 
 TEST(PerceptionEval, TruthBackendMeetsTheTargetsOnTheRenderedSequences) {
-  for (const std::string name : {"back_and_forth", "side_by_side"}) {
+  for (const std::string name : {"back_and_forth", "running"}) {  // running: seen side-on
     const PerceptionSequence s = make_perception_sequence(name);
     PerceptionEvalParams p;
     p.duration_s = 6.0;

@@ -15,7 +15,8 @@ void LocalizerParams::validate() const {
   check(dilation_iterations >= 0, where, "dilation_iterations must be ≥ 0");
   check(dilation_kernel_px >= 1 && dilation_kernel_px % 2 == 1, where,
         "dilation_kernel_px = " + std::to_string(dilation_kernel_px) + " must be odd and ≥ 1");
-  check_non_negative(surface_to_centre_m, where, "surface_to_centre_m");
+  check_non_negative(surface_to_centre_front_m, where, "surface_to_centre_front_m");
+  check_non_negative(surface_to_centre_side_m, where, "surface_to_centre_side_m");
   check(head_fraction > 0.0 && head_fraction <= 1.0, where,
         "head_fraction = " + format_number(head_fraction) + " must lie in (0, 1]");
   check_non_negative(head_offset_m, where, "head_offset_m");
@@ -113,12 +114,14 @@ std::vector<PersonDetection> localize_people(const RgbdFrame& frame,
     const Vec3 p_cam = back_project(frame.intrinsics, u, median(vs), z);
     Vec3 p_map = *frame.map_T_camera * p_cam;
     const Vec3 ray = p_map - frame.map_T_camera->translation();
+    Vec2 view = Vec2::Zero();
+    double offset = 0.0;
     if (params.head_mode) {
       p_map += params.head_offset_m * ray.normalized();
-    } else {
-      const Vec2 horizontal = ray.head<2>();
-      if (horizontal.norm() > 1e-9)
-        p_map.head<2>() += params.surface_to_centre_m * horizontal.normalized();
+    } else if (ray.head<2>().norm() > 1e-9) {
+      view = ray.head<2>().normalized();
+      offset = surface_to_centre_m(params, view, Vec2::Zero());
+      p_map.head<2>() += offset * view;
     }
     if (cut != 0) {
       // Towards the border: the camera's x axis (image right) on the floor.
@@ -134,11 +137,29 @@ std::vector<PersonDetection> localize_people(const RgbdFrame& frame,
     d.median_depth_m = z;
     d.truth_id = m.truth_id;
     d.cut_by_border = cut != 0;
+    d.view_direction = view;
+    d.centre_offset_m = offset;
     out.push_back(d);
     ++r.kept;
   }
   if (report) *report = r;
   return out;
+}
+
+double surface_to_centre_m(const LocalizerParams& params, const Vec2& view_direction,
+                           const Vec2& heading_unit) {
+  const double c = heading_unit.dot(view_direction);
+  const double cos2 = heading_unit.squaredNorm() > 0.0 ? std::min(1.0, c * c) : 0.5;
+  return params.surface_to_centre_front_m * cos2 + params.surface_to_centre_side_m * (1.0 - cos2);
+}
+
+Vec3 position_with_heading(const PersonDetection& d, const LocalizerParams& params,
+                           const Vec2& heading_unit) {
+  if (params.head_mode || d.view_direction.squaredNorm() == 0.0) return d.position_m;
+  Vec3 p = d.position_m;
+  p.head<2>() += (surface_to_centre_m(params, d.view_direction, heading_unit) - d.centre_offset_m) *
+                 d.view_direction;
+  return p;
 }
 
 MaskImage dilate_union(int width, int height, const std::vector<const MaskImage*>& masks,

@@ -2,11 +2,11 @@
 // Person masks → 3-D positions, and people removed from the depth image (paper, "Image
 // Segmentation" and "Object Masking and Pointcloud Conversion"). A mask scoring ≥ α_mask is kept;
 // its position is the back-projection of (median u, median v) of its pixels with a depth return
-// at their median depth z̃, moved surface_to_centre_m further along the horizontal viewing ray
-// (the camera sees the person's front; rhap's addition, 0 in the paper). Head mode (KTP ground
-// truth is the head): only the top head_fraction of the mask's pixels, moved head_offset_m along
-// the viewing ray (paper: 10 %, 12.5 cm). Masks cut by the image's side border are placed from
-// their inner edge (see LocalizerParams). Kept masks are dilated (OpenCV, 4 iterations of 5×5)
+// at their median depth z̃, moved o(α) further along the horizontal viewing ray (the camera sees
+// the body's near surface; rhap's addition, 0 in the paper; see LocalizerParams). Head mode (KTP
+// ground truth is the head): only the top head_fraction of the mask's pixels, moved head_offset_m
+// along the viewing ray (paper: 10 %, 12.5 cm). Masks cut by the image's side border are placed
+// from their inner edge (see LocalizerParams). Kept masks are dilated (OpenCV, 4 iterations of 5×5)
 // and their pixels set to NaN in the depth image that updates the static map.
 #include <vector>
 
@@ -15,15 +15,20 @@
 namespace rhap::perception {
 
 struct LocalizerParams {
-  double score_threshold = 0.7;       // α_mask (paper); back-ends may be calibrated lower
-  int dilation_iterations = 4;        // paper: four iterations ...
-  int dilation_kernel_px = 5;         // ... of a 5×5 kernel (odd, ≥ 1)
-  double surface_to_centre_m = 0.05;  // body mode: visible surface → body axis, along the ray
-                                      // (calibrated on the rendered bodies; paper: 0)
-  bool head_mode = false;             // position of the head instead of the body
-  double head_fraction = 0.10;        // head mode: top fraction of the mask's pixels (paper 10 %)
-  double head_offset_m = 0.125;       // head mode: offset along the viewing ray (paper 12.5 cm)
-  int min_valid_pixels = 10;          // fewer mask pixels with depth → no detection
+  double score_threshold = 0.7;  // α_mask (paper); back-ends may be calibrated lower
+  int dilation_iterations = 4;   // paper: four iterations ...
+  int dilation_kernel_px = 5;    // ... of a 5×5 kernel (odd, ≥ 1)
+  // Body mode: the visible surface → the body axis, along the horizontal viewing ray. A torso is
+  // wider than it is deep, so the offset depends on the angle α between the person's heading and
+  // the ray: o(α) = o_front·cos²α + o_side·sin²α. A single frame does not know the heading: then
+  // o = (o_front + o_side)/2, the mean over α; the tracker knows it for walking people
+  // (position_with_heading). Least-squares fit on the rendered bodies (docs/perception.md).
+  double surface_to_centre_front_m = 0.07;  // seen from the front or the back
+  double surface_to_centre_side_m = 0.13;   // seen from the side
+  bool head_mode = false;                   // position of the head instead of the body
+  double head_fraction = 0.10;   // head mode: top fraction of the mask's pixels (paper 10 %)
+  double head_offset_m = 0.125;  // head mode: offset along the viewing ray (paper 12.5 cm)
+  int min_valid_pixels = 10;     // fewer mask pixels with depth → no detection
   // A mask cut by the left or right image border shows only part of the person, so its median
   // pixel lies off-centre: then the position is the mask's inner edge (its 5th percentile column
   // from the border side) moved body_half_width_m towards the border (rhap's addition).
@@ -39,8 +44,10 @@ struct PersonDetection {
   PixelBox box;
   int valid_pixels = 0;  // mask pixels with a depth return that the estimate used
   double median_depth_m = 0.0;
-  int truth_id = -1;           // from the truth back-end, for evaluation
-  bool cut_by_border = false;  // the mask touched the left or right image border
+  int truth_id = -1;                   // from the truth back-end, for evaluation
+  bool cut_by_border = false;          // the mask touched the left or right image border
+  Vec2 view_direction = Vec2::Zero();  // horizontal unit viewing ray (body mode), in `map`
+  double centre_offset_m = 0.0;        // the offset o applied along view_direction
 };
 
 // What happened to every mask: nothing is dropped without being counted.
@@ -57,6 +64,17 @@ std::vector<PersonDetection> localize_people(const RgbdFrame& frame,
                                              const std::vector<PersonMask>& masks,
                                              const LocalizerParams& params = {},
                                              LocalizationReport* report = nullptr);
+
+// o(α) of LocalizerParams for a person heading along heading_unit seen along view_direction
+// (unit vectors on the floor); a zero heading means unknown: (o_front + o_side)/2.
+double surface_to_centre_m(const LocalizerParams& params, const Vec2& view_direction,
+                           const Vec2& heading_unit);
+
+// The detection's position for a person known to head along heading_unit: the offset along the
+// viewing ray replaced by o(α). Unchanged in head mode and for a detection without a horizontal
+// view direction (seen from straight above).
+Vec3 position_with_heading(const PersonDetection& detection, const LocalizerParams& params,
+                           const Vec2& heading_unit);
 
 // The depth image with every kept (score ≥ threshold) mask, dilated, set to NaN: what the static
 // map integrates. Same errors as localize_people (the pose is not needed).

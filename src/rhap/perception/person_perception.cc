@@ -11,6 +11,8 @@ void PersonPerceptionParams::validate() const {
   check(detect_every >= 1, "perception params",
         "detect_every = " + std::to_string(detect_every) + " must be ≥ 1");
   check_non_negative(report_unseen_s, "perception params", "report_unseen_s");
+  check(heading_min_speed_mps >= 0.0, "perception params",
+        "heading_min_speed_mps = " + format_number(heading_min_speed_mps) + " must be ≥ 0");
 }
 
 PersonPerception::PersonPerception(std::unique_ptr<Segmenter> segmenter,
@@ -47,7 +49,16 @@ PerceptionStep PersonPerception::process(const RgbdFrame& frame, bool want_stati
   }
   Stopwatch timer;
   if (step.segmented) {
-    tracker_.update(t, floor_positions);
+    // Walking people face where they go: the tracker's velocity gives the heading the offset
+    // from the visible surface to the body axis depends on.
+    auto with_heading = [&](int j, const Vec2& velocity_mps) -> Vec2 {
+      const double speed = velocity_mps.norm();
+      if (!(speed >= params_.heading_min_speed_mps) || speed == 0.0) return floor_positions[j];
+      PersonDetection& d = step.detections[j];
+      d.position_m = position_with_heading(d, params_.localizer, velocity_mps / speed);
+      return d.position_m.head<2>();
+    };
+    tracker_.update(t, floor_positions, with_heading);
     last_segmented_s_ = t;
   }
   for (const PersonTrack& tr : tracker_.confirmed(t))

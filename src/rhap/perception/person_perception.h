@@ -16,6 +16,9 @@ struct PersonPerceptionParams {
   LocalizerParams localizer;  // its score_threshold is replaced by the back-end's default ...
   bool use_backend_threshold = true;  // ... unless this is false
   TrackerParams tracker;
+  // A detection matched to a track moving at least this fast is placed with the track's heading
+  // (position_with_heading); slower tracks and new ones: heading unknown. ∞ turns it off.
+  double heading_min_speed_mps = 0.3;
   int detect_every = 1;  // run the segmenter on every N-th frame (1 = every frame)
   // Confirmed tracks are reported when they were seen at the last segmented frame or at most
   // this long before it; tracks of people out of view or occluded live on (their ids survive,
@@ -27,7 +30,7 @@ struct PersonPerceptionParams {
 struct PerceptionStep {
   bool segmented = false;                   // the segmenter ran on this frame
   std::vector<PersonMask> masks;            // its masks (all scores)
-  std::vector<PersonDetection> detections;  // kept masks with a position
+  std::vector<PersonDetection> detections;  // kept masks with a position (walking tracks' heading)
   LocalizationReport report;
   std::vector<PersonTrack> tracks;         // confirmed and reported (see params), at the frame time
   std::optional<DepthImage> static_depth;  // people removed (segmented frames only)

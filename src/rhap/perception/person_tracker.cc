@@ -40,6 +40,11 @@ void PersonTracker::predict(Filter& f, double t_s) const {
 }
 
 std::vector<int> PersonTracker::update(double t_s, const std::vector<Vec2>& z) {
+  return update(t_s, z, Refine{});
+}
+
+std::vector<int> PersonTracker::update(double t_s, const std::vector<Vec2>& z,
+                                       const Refine& refine) {
   check(std::isfinite(t_s), "tracker", "time must be finite");
   check(t_s >= last_t_s_, "tracker",
         "time " + format_number(t_s) + " s is before the previous update at " +
@@ -74,7 +79,9 @@ std::vector<int> PersonTracker::update(double t_s, const std::vector<Vec2>& z) {
     // Kalman update with H = [I 0].
     const Eigen::Matrix2d S = f.P.topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
     const Eigen::Matrix<double, 4, 2> K = f.P.leftCols<2>() * S.inverse();
-    f.x += K * (z[j] - f.x.head<2>());
+    const Vec2 zj = refine ? refine(j, f.x.tail<2>()) : z[j];
+    check(zj.allFinite(), "tracker", "refined detection " + std::to_string(j) + " is not finite");
+    f.x += K * (zj - f.x.head<2>());
     f.P = (Eigen::Matrix4d::Identity() - K * Eigen::Matrix<double, 2, 4>::Identity()) * f.P;
     const double speed = f.x.tail<2>().norm();
     if (speed > params_.max_speed_mps) f.x.tail<2>() *= params_.max_speed_mps / speed;

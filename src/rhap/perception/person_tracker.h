@@ -7,6 +7,7 @@
 // uncertainty while a track is unseen). Unmatched detections start tentative tracks, confirmed
 // after confirm_hits detections; a track unseen for longer than max_unseen_s dies. Ids are stable
 // through occlusions shorter than that.
+#include <functional>
 #include <vector>
 
 #include "rhap/core/types.h"
@@ -42,6 +43,11 @@ class PersonTracker {
   // for each detection the id of the track it was associated with or started. Throws
   // rhap::Error for non-finite detections or a time going backwards.
   std::vector<int> update(double t_s, const std::vector<Vec2>& detections_m);
+  // The same, with a measurement model that depends on the track's state: a detection j matched
+  // to a track is replaced by refine(j, the track's predicted velocity) before the Kalman update
+  // (the gating and assignment use detections_m). Births use detections_m.
+  using Refine = std::function<Vec2(int detection, const Vec2& velocity_mps)>;
+  std::vector<int> update(double t_s, const std::vector<Vec2>& detections_m, const Refine& refine);
   // Confirmed tracks, with positions predicted to t_s (≥ the last update).
   std::vector<PersonTrack> confirmed(double t_s) const;
   // All live tracks including tentative ones, at their last update.
