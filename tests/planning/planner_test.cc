@@ -55,7 +55,10 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
               << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
               << res.solve_ms << " ms\n";
     if (std::string(name) == "rhap") {
-      EXPECT_LE(res.check.max_velocity_ratio, 1.05);
+      // Along the whole continuous trajectory (the dense check's interpolated states).
+      EXPECT_LE(res.check.max_velocity_ratio, 1.0);
+    } else {
+      EXPECT_GT(res.check.max_velocity_ratio, 2.0);  // the release's overshoot (docs/planning.md)
     }
   }
 }

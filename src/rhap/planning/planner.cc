@@ -29,7 +29,8 @@ PlannerParams PlannerParams::original_release() {
 
 PlannerParams PlannerParams::rhap_hsr() {
   PlannerParams p = original_release();
-  p.velocity_check_inter = 4;
+  p.qc = 1e-3;
+  p.limit_threshold_m = 0.01;
   return p;
 }
 

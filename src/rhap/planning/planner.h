@@ -34,8 +34,10 @@ struct PlannerParams {
   // The authors' HSR settings (reference §1.4): Qc 0.1·I, ε 0.5 m, σ_obs 0.1, prior σ 1e-4,
   // velocity limits on (σ 1e-3), no interpolated factors, LM λ₀ 100, rel. tol 1e-2, 50 iterations.
   static PlannerParams original_release();
-  // rhap's HSR preset: the original plus velocity limits on 4 interpolated states per interval, so
-  // limits hold along the continuous trajectory (see docs/planning.md for the evidence).
+  // rhap's HSR preset: the original with a stiffer GP prior (Qc 1e-3·I: the HSR accelerates
+  // gently, 0.17 m/s in seconds) and the velocity hinges starting 0.01 inside the limits, so the
+  // limits hold along the continuous trajectory, not only at the support states, without
+  // interpolated factors (docs/planning.md has the evidence).
   static PlannerParams rhap_hsr();
   // GPMP2's 2-D point-robot example settings (issue 3): Qc = I, ε 0.2, σ_obs 0.1, check_inter 5.
   static PlannerParams point2d_example();
