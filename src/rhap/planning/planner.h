@@ -37,7 +37,8 @@ struct PlannerParams {
   // rhap's HSR preset: the original with a stiffer GP prior (Qc 1e-3·I: the HSR accelerates
   // gently, 0.17 m/s in seconds) and the velocity hinges starting 0.01 inside the limits, so the
   // limits hold along the continuous trajectory, not only at the support states, without
-  // interpolated factors (docs/planning.md has the evidence).
+  // interpolated factors; LM λ₀ = 1 (from the straight line, λ₀ = 100 only costs iterations).
+  // docs/planning.md has the evidence.
   static PlannerParams rhap_hsr();
   // GPMP2's 2-D point-robot example settings (issue 3): Qc = I, ε 0.2, σ_obs 0.1, check_inter 5.
   static PlannerParams point2d_example();
