@@ -57,7 +57,8 @@ TEST(PlannerCeres, EachSolversPoint2dOptimumIsAnOptimumOfTheOther) {
     // Ceres from the straight line, then rhap from Ceres' optimum.
     const Trajectory line = straight_line(r.start_q, r.goal_q, 0.0, r.total_time_s, n,
                                           robot::BaseType::kVector, MatX::Identity(2, 2));
-    const testing::CeresSolution theirs = testing::solve_with_ceres(g, graph::Values(line.states), co);
+    const testing::CeresSolution theirs =
+        testing::solve_with_ceres(g, graph::Values(line.states), co);
     Trajectory start = line;
     start.states = theirs.values.vars();
     const PlanResult again = planner.plan(r, &start);

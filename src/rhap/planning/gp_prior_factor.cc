@@ -6,26 +6,38 @@
 
 namespace rhap::planning {
 
-GpPriorFactor::GpPriorFactor(int key_i, int key_ip1, robot::BaseType base, double dt_s,
-                             const MatX& Qc)
-    : graph::Factor({key_i, key_ip1}, 2 * static_cast<int>(Qc.rows())),
-      base_(base),
-      dt_s_(dt_s),
-      R_(gp::sqrt_information(dt_s, Qc)) {
-  const int d = dim() / 2;
-  check(base_ == robot::BaseType::kVector || d >= 3, "GpPriorFactor",
+std::shared_ptr<const GpPriorConstants> GpPriorConstants::make(robot::BaseType base, double dt_s,
+                                                               const MatX& Qc) {
+  const int d = static_cast<int>(Qc.rows());
+  check(base == robot::BaseType::kVector || d >= 3, "GpPriorFactor",
         "an SE(2) base needs dof >= 3, got " + std::to_string(d));
-  if (base_ == robot::BaseType::kVector) {
-    J_i_const_ = R_ * gp::phi(dt_s_, d);
-    J_ip1_const_ = -R_;
+  auto c = std::make_shared<GpPriorConstants>();
+  c->base = base;
+  c->dt_s = dt_s;
+  c->R = gp::sqrt_information(dt_s, Qc);
+  if (base == robot::BaseType::kVector) {
+    c->J_i_const = c->R * gp::phi(dt_s, d);
+    c->J_ip1_const = -c->R;
   } else {
     MatX Jvi = MatX::Zero(2 * d, d), Jvj = MatX::Zero(2 * d, d);
-    Jvi.topRows(d).diagonal().setConstant(-dt_s_);
+    Jvi.topRows(d).diagonal().setConstant(-dt_s);
     Jvi.bottomRows(d).diagonal().setConstant(-1.0);
     Jvj.bottomRows(d).diagonal().setConstant(1.0);
-    J_i_const_ = R_ * Jvi;
-    J_ip1_const_ = R_ * Jvj;
+    c->J_i_const = c->R * Jvi;
+    c->J_ip1_const = c->R * Jvj;
   }
+  return c;
+}
+
+GpPriorFactor::GpPriorFactor(int key_i, int key_ip1, robot::BaseType base, double dt_s,
+                             const MatX& Qc)
+    : GpPriorFactor(key_i, key_ip1, GpPriorConstants::make(base, dt_s, Qc)) {}
+
+GpPriorFactor::GpPriorFactor(int key_i, int key_ip1,
+                             std::shared_ptr<const GpPriorConstants> constants)
+    : graph::Factor({key_i, key_ip1}, constants ? static_cast<int>(constants->R.rows()) : 0),
+      c_(std::move(constants)) {
+  check(c_ != nullptr, "GpPriorFactor", "constants must not be null");
 }
 
 void GpPriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
@@ -39,14 +51,14 @@ void GpPriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
   }
   thread_local VecX raw;  // scratch reused across calls
   raw.resize(2 * d);
-  if (base_ == robot::BaseType::kVector) {
+  if (c_->base == robot::BaseType::kVector) {
     // e = R·(Φ(Δt)·x_i − x_{i+1}).
     raw = xi - xj;
-    raw.head(d) += dt_s_ * xi.tail(d);
-    e->noalias() = R_ * raw;
+    raw.head(d) += c_->dt_s * xi.tail(d);
+    e->noalias() = c_->R * raw;
     if (J) {
-      (*J)[0] = J_i_const_;
-      (*J)[1] = J_ip1_const_;
+      (*J)[0] = c_->J_i_const;
+      (*J)[1] = c_->J_ip1_const;
     }
     return;
   }
@@ -57,9 +69,9 @@ void GpPriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
       gp::se2::between(xi.head<3>(), xj.head<3>(), J ? &J_b_a : nullptr, J ? &J_b_b : nullptr);
   raw.head<3>() = gp::se2::log(b, J ? &J_l_b : nullptr);
   raw.segment(3, d - 3) = xj.segment(3, d - 3) - xi.segment(3, d - 3);
-  raw.head(d) -= dt_s_ * xi.tail(d);
+  raw.head(d) -= c_->dt_s * xi.tail(d);
   raw.tail(d) = xj.tail(d) - xi.tail(d);
-  e->noalias() = R_ * raw;
+  e->noalias() = c_->R * raw;
   if (!J) return;
   // q columns: R.leftCols(d)·J_r_q with J_r_q = diag(A, ∓I); q̇ columns constant.
   const gp::se2::Mat3 A_i = J_l_b * J_b_a, A_j = J_l_b * J_b_b;
@@ -67,12 +79,12 @@ void GpPriorFactor::evaluate(const std::vector<const VecX*>& x, VecX* e,
   MatX& Jj = (*J)[1];
   Ji.resize(2 * d, 2 * d);
   Jj.resize(2 * d, 2 * d);
-  Ji.leftCols<3>().noalias() = R_.leftCols<3>() * A_i;
-  Jj.leftCols<3>().noalias() = R_.leftCols<3>() * A_j;
-  Ji.middleCols(3, d - 3) = -R_.middleCols(3, d - 3);
-  Jj.middleCols(3, d - 3) = R_.middleCols(3, d - 3);
-  Ji.rightCols(d) = J_i_const_;
-  Jj.rightCols(d) = J_ip1_const_;
+  Ji.leftCols<3>().noalias() = c_->R.leftCols<3>() * A_i;
+  Jj.leftCols<3>().noalias() = c_->R.leftCols<3>() * A_j;
+  Ji.middleCols(3, d - 3) = -c_->R.middleCols(3, d - 3);
+  Jj.middleCols(3, d - 3) = c_->R.middleCols(3, d - 3);
+  Ji.rightCols(d) = c_->J_i_const;
+  Jj.rightCols(d) = c_->J_ip1_const;
 }
 
 }  // namespace rhap::planning

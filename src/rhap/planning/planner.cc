@@ -143,6 +143,8 @@ graph::FactorGraph Planner<D>::build_graph(const PlanRequest& r) const {
       velocity_interp.emplace_back(dt * j / (params_.velocity_check_inter + 1), dt, Qc_);
     }
   }
+  // Every interval has the same Δt: the GP prior's whitening is computed once.
+  const auto gp_constants = GpPriorConstants::make(base, dt, Qc_);
   for (int k = 0; k < n; ++k) {
     const double t_k = r.t0_s + k * dt;
     g.add(std::make_shared<ObstacleFactor<D>>(k, robot_, field_, t_k, params_.obstacle));
@@ -156,7 +158,7 @@ graph::FactorGraph Planner<D>::build_graph(const PlanRequest& r) const {
                                           params_.limit_sigma, params_.limit_threshold_m));
     }
     if (k + 1 == n) break;
-    g.add(std::make_shared<GpPriorFactor>(k, k + 1, base, dt, Qc_));
+    g.add(std::make_shared<GpPriorFactor>(k, k + 1, gp_constants));
     for (const auto& ip : obstacle_interp) {
       g.add(std::make_shared<InterpolatedObstacleFactor<D>>(k, k + 1, robot_, field_, t_k, ip,
                                                             params_.obstacle));

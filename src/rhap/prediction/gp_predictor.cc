@@ -223,9 +223,9 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
   std::vector<gp::GpInterpolator> interps;
   for (int j = 1; j <= params_.check_inter; ++j)
     interps.emplace_back(dt * j / (params_.check_inter + 1), dt, Qc);
+  const auto gp_constants = planning::GpPriorConstants::make(robot::BaseType::kVector, dt, Qc);
   for (int k = 0; k + 1 < n; ++k) {
-    graph.add(
-        std::make_shared<planning::GpPriorFactor>(k, k + 1, robot::BaseType::kVector, dt, Qc));
+    graph.add(std::make_shared<planning::GpPriorFactor>(k, k + 1, gp_constants));
     if (!obstacles->empty()) {
       for (const gp::GpInterpolator& it : interps)
         graph.add(std::make_shared<planning::InterpolatedObstacleFactor<2>>(
