@@ -26,8 +26,17 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.states = request.num_states;
   row.settings = settings;
   planning::PlanResult res;
-  const Timing tr = time_it([&] { res = planner.plan(request); }, 5, o.budget_ms);
+  std::vector<double> solve_ms, check_ms;
+  const Timing tr = time_it(
+      [&] {
+        res = planner.plan(request);
+        solve_ms.push_back(res.build_ms + res.solve_ms);
+        check_ms.push_back(res.check_ms);
+      },
+      5, o.budget_ms);
   row.rhap_ms = tr.median_ms;
+  row.rhap_solve_ms = median(solve_ms);
+  row.rhap_check_ms = median(check_ms);
   row.rhap_iterations = res.solve.iterations;
   row.rhap_cost = res.solve.final_cost;
   row.collision_free = res.collision_free();
@@ -112,7 +121,8 @@ std::vector<PlanBenchRow> run_plan_bench(const PlanBenchOptions& o) {
 std::string format_table(const std::vector<PlanBenchRow>& rows) {
   std::ostringstream os;
   os << std::left << std::setw(26) << "problem" << std::setw(18) << "settings" << std::right
-     << std::setw(5) << "N" << std::setw(11) << "rhap ms" << std::setw(6) << "it" << std::setw(11)
+     << std::setw(5) << "N" << std::setw(11) << "rhap ms" << std::setw(10) << "solve"
+     << std::setw(9) << "check" << std::setw(6) << "it" << std::setw(11)
      << "ceres ms" << std::setw(6) << "it" << std::setw(10) << "speed-up" << std::setw(13)
      << "rhap cost" << std::setw(13) << "ceres cost" << std::setw(7) << "free" << std::setw(9)
      << "|v|/lim"
@@ -120,7 +130,8 @@ std::string format_table(const std::vector<PlanBenchRow>& rows) {
   for (const PlanBenchRow& r : rows) {
     os << std::left << std::setw(26) << r.problem << std::setw(18) << r.settings << std::right
        << std::setw(5) << r.states << std::fixed << std::setprecision(3) << std::setw(11)
-       << r.rhap_ms << std::setw(6) << r.rhap_iterations << std::setw(11) << r.ceres_ms
+       << r.rhap_ms << std::setw(10) << r.rhap_solve_ms << std::setw(9) << r.rhap_check_ms
+       << std::setw(6) << r.rhap_iterations << std::setw(11) << r.ceres_ms
        << std::setw(6) << r.ceres_iterations << std::setprecision(2) << std::setw(10)
        << r.speedup_vs_ceres << std::setprecision(4) << std::setw(13) << r.rhap_cost
        << std::setw(13) << r.ceres_cost << std::setw(7) << (r.collision_free ? "yes" : "NO")
@@ -136,6 +147,8 @@ nlohmann::json to_json(const std::vector<PlanBenchRow>& rows) {
                    {"states", r.states},
                    {"settings", r.settings},
                    {"rhap_median_ms", r.rhap_ms},
+                   {"rhap_solve_median_ms", r.rhap_solve_ms},
+                   {"rhap_check_median_ms", r.rhap_check_ms},
                    {"ceres_median_ms", r.ceres_ms},
                    {"rhap_iterations", r.rhap_iterations},
                    {"ceres_iterations", r.ceres_iterations},
