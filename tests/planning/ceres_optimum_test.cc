@@ -17,6 +17,12 @@
 namespace rhap::planning {
 namespace {
 
+const io::Scene& point2d_scene() {
+  static const io::Scene s =
+      io::read_scene(std::string(RHAP_SOURCE_DIR) + "/examples/scenes/point2d_boxes.yaml");
+  return s;
+}
+
 PlannerParams converged_point2d() {
   PlannerParams params = PlannerParams::point2d_example();
   params.lm.relative_error_tol = 1e-14;
@@ -28,6 +34,14 @@ PlannerParams converged_point2d() {
   return params;
 }
 
+// point2d_boxes with rhap's LM run to convergence (tight tolerances, Marquardt damping).
+Planner<2> converged_point2d_planner() {
+  auto field = std::make_shared<distance::StaticTimedField<2>>(
+      std::make_shared<distance::GridDistanceField2>(
+          distance::GridDistanceField2::from_occupancy(io::rasterise2(point2d_scene()))));
+  return Planner<2>(std::make_shared<robot::PointRobot>(2, 0.2), field, converged_point2d());
+}
+
 double max_state_difference(const std::vector<VecX>& a, const std::vector<VecX>& b) {
   double m = 0.0;
   for (size_t k = 0; k < a.size(); ++k) m = std::max(m, (a[k] - b[k]).cwiseAbs().maxCoeff());
@@ -35,12 +49,8 @@ double max_state_difference(const std::vector<VecX>& a, const std::vector<VecX>&
 }
 
 TEST(PlannerCeres, EachSolversPoint2dOptimumIsAnOptimumOfTheOther) {
-  const io::Scene s =
-      io::read_scene(std::string(RHAP_SOURCE_DIR) + "/examples/scenes/point2d_boxes.yaml");
-  auto field = std::make_shared<distance::StaticTimedField<2>>(
-      std::make_shared<distance::GridDistanceField2>(
-          distance::GridDistanceField2::from_occupancy(io::rasterise2(s))));
-  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field, converged_point2d());
+  const io::Scene& s = point2d_scene();
+  const Planner<2> planner = converged_point2d_planner();
   testing::CeresOptions co;
   co.linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
   for (int n : {20, 50}) {
@@ -69,20 +79,8 @@ TEST(PlannerCeres, EachSolversPoint2dOptimumIsAnOptimumOfTheOther) {
 }
 
 TEST(PlannerCeres, Point2dBoxesNeverAboveCeres) {
-  const io::Scene s =
-      io::read_scene(std::string(RHAP_SOURCE_DIR) + "/examples/scenes/point2d_boxes.yaml");
-  auto field = std::make_shared<distance::StaticTimedField<2>>(
-      std::make_shared<distance::GridDistanceField2>(
-          distance::GridDistanceField2::from_occupancy(io::rasterise2(s))));
-  PlannerParams params = PlannerParams::point2d_example();
-  params.lm.relative_error_tol = 1e-14;
-  params.lm.absolute_error_tol = 0.0;
-  params.lm.absolute_decrease_tol = 0.0;
-  params.lm.max_iterations = 500;
-  params.lm.lambda_max = 1e12;
-  params.lm.diagonal_damping = true;
-  auto robot = std::make_shared<robot::PointRobot>(2, 0.2);
-  const Planner<2> planner(robot, field, params);
+  const io::Scene& s = point2d_scene();
+  const Planner<2> planner = converged_point2d_planner();
   for (int n : {20, 50}) {
     const PlanRequest r{*s.start, *s.goal, {}, {}, *s.total_time_s, n, 0.0};
     const PlanResult res = planner.plan(r);
