@@ -122,20 +122,19 @@ std::string format_table(const std::vector<PlanBenchRow>& rows) {
   std::ostringstream os;
   os << std::left << std::setw(26) << "problem" << std::setw(18) << "settings" << std::right
      << std::setw(5) << "N" << std::setw(11) << "rhap ms" << std::setw(10) << "solve"
-     << std::setw(9) << "check" << std::setw(6) << "it" << std::setw(11)
-     << "ceres ms" << std::setw(6) << "it" << std::setw(10) << "speed-up" << std::setw(13)
-     << "rhap cost" << std::setw(13) << "ceres cost" << std::setw(7) << "free" << std::setw(9)
-     << "|v|/lim"
+     << std::setw(9) << "check" << std::setw(6) << "it" << std::setw(11) << "ceres ms"
+     << std::setw(6) << "it" << std::setw(10) << "speed-up" << std::setw(13) << "rhap cost"
+     << std::setw(13) << "ceres cost" << std::setw(7) << "free" << std::setw(9) << "|v|/lim"
      << "\n";
   for (const PlanBenchRow& r : rows) {
     os << std::left << std::setw(26) << r.problem << std::setw(18) << r.settings << std::right
        << std::setw(5) << r.states << std::fixed << std::setprecision(3) << std::setw(11)
        << r.rhap_ms << std::setw(10) << r.rhap_solve_ms << std::setw(9) << r.rhap_check_ms
-       << std::setw(6) << r.rhap_iterations << std::setw(11) << r.ceres_ms
-       << std::setw(6) << r.ceres_iterations << std::setprecision(2) << std::setw(10)
-       << r.speedup_vs_ceres << std::setprecision(4) << std::setw(13) << r.rhap_cost
-       << std::setw(13) << r.ceres_cost << std::setw(7) << (r.collision_free ? "yes" : "NO")
-       << std::setprecision(2) << std::setw(9) << r.max_velocity_ratio << "\n";
+       << std::setw(6) << r.rhap_iterations << std::setw(11) << r.ceres_ms << std::setw(6)
+       << r.ceres_iterations << std::setprecision(2) << std::setw(10) << r.speedup_vs_ceres
+       << std::setprecision(4) << std::setw(13) << r.rhap_cost << std::setw(13) << r.ceres_cost
+       << std::setw(7) << (r.collision_free ? "yes" : "NO") << std::setprecision(2) << std::setw(9)
+       << r.max_velocity_ratio << "\n";
   }
   return os.str();
 }

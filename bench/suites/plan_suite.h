@@ -21,10 +21,10 @@ struct PlanBenchOptions {
 struct PlanBenchRow {
   std::string problem;  // e.g. "hsr_table_reach static"
   int states = 0;
-  std::string settings;  // e.g. "original_release", "check_inter 5"
+  std::string settings;              // e.g. "original_release", "check_inter 5"
   double rhap_ms = 0, ceres_ms = 0;  // rhap: plan() = build + solve + dense check
-  double rhap_solve_ms = 0;           // median of build + solve alone (what Ceres' column times)
-  double rhap_check_ms = 0;           // median of the dense check
+  double rhap_solve_ms = 0;          // median of build + solve alone (what Ceres' column times)
+  double rhap_check_ms = 0;          // median of the dense check
   int rhap_iterations = 0, ceres_iterations = 0;
   double rhap_cost = 0, ceres_cost = 0;
   bool collision_free = false;
