@@ -31,6 +31,7 @@
 #include "rhap/grid/grid.h"
 #include "rhap/perception/depth_cloud.h"
 #include "rhap/perception/rgbd_frame.h"
+#include "rhap/perception/sdf_windows.h"
 
 namespace rhap::perception {
 
@@ -100,14 +101,6 @@ struct StaticMapUpdateReport {
   double floor_ms = 0.0;    // collapse and 2-D EDT
   double total_ms = 0.0;
 };
-
-// Truncated signed distance of an occupancy grid with cubic (2-D: square) voxels, computed as
-// StaticMap does: clamp(s·(√d²_occ − √d²_free), −truncation_m, truncation_m), d² in voxel units.
-// The full-recompute reference for the incremental fields. Throws rhap::Error on non-cubic voxels
-// or truncation_m <= 0 (NaN).
-template <int D>
-grid::Grid<float, D> truncated_signed_distance(const grid::OccupancyGrid<D>& occupancy,
-                                               double truncation_m);
 
 // Closed-loop use: StaticMap map(params); map.seed(known_occupancy); then per RGB-D frame
 // map.integrate(frame, depth_with_people_masked_to_nan) and hand the planner
