@@ -21,6 +21,7 @@
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/sim/perceived_walkers.h"
 #include "rhap/sim/perception_eval.h"
+#include "rhap/sim/rgbd_png.h"
 
 namespace rhap::cli {
 namespace {

@@ -83,14 +83,4 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
                              const perception::Isometry3& map_T_camera, double stamp_s,
                              const RenderParams& params = {}, uint64_t seed = 0);
 
-// PNG output (for looking at frames). Throw rhap::Error when the image is empty or the file
-// cannot be written.
-void write_rgb_png(const std::string& path, const perception::RgbImage& rgb);
-// Depth colour-mapped (turbo, near = blue … far = red) over [min_m, max_m]; no return = black.
-void write_depth_png(const std::string& path, const perception::DepthImage& depth_m,
-                     double min_m = 0.5, double max_m = 8.0);
-// RGB | depth side by side; with `labels`, person pixels of the RGB half are tinted by instance.
-void write_rgbd_png(const std::string& path, const perception::RgbdFrame& frame, double min_m = 0.5,
-                    double max_m = 8.0, bool labels = false);
-
 }  // namespace rhap::sim
