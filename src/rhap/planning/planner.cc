@@ -30,7 +30,7 @@ PlannerParams PlannerParams::original_release() {
 PlannerParams PlannerParams::rhap_hsr() {
   PlannerParams p = original_release();
   p.qc = 1e-3;
-  p.limit_threshold_m = 0.015;
+  p.limit_threshold_m = 0.01;
   p.lm.lambda_initial = 1.0;
   return p;
 }

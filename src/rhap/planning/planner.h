@@ -35,7 +35,7 @@ struct PlannerParams {
   // velocity limits on (σ 1e-3), no interpolated factors, LM λ₀ 100, rel. tol 1e-2, 50 iterations.
   static PlannerParams original_release();
   // rhap's HSR preset: the original with a stiffer GP prior (Qc 1e-3·I: the HSR accelerates
-  // gently, 0.17 m/s in seconds) and the velocity hinges starting 0.015 inside the limits, so the
+  // gently, 0.17 m/s in seconds) and the velocity hinges starting 0.01 inside the limits, so the
   // limits hold along the continuous trajectory, not only at the support states, without
   // interpolated factors; LM λ₀ = 1 (from the straight line, λ₀ = 100 only costs iterations).
   // docs/planning.md has the evidence.
