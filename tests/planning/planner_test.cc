@@ -55,8 +55,14 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
               << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
               << res.solve_ms << " ms\n";
     if (std::string(name) == "rhap") {
-      // Along the whole continuous trajectory (the dense check's interpolated states).
+      // Along the whole continuous trajectory (the dense check's interpolated states); with twice
+      // the states within 1 % (1.007, docs/planning.md).
       EXPECT_LE(res.check.max_velocity_ratio, 1.0);
+      PlanRequest r40 = r;
+      r40.num_states = 40;
+      const PlanResult res40 = planner.plan(r40);
+      EXPECT_EQ(res40.status, PlanStatus::kCollisionFree) << res40.message;
+      EXPECT_LE(res40.check.max_velocity_ratio, 1.01);
     } else {
       EXPECT_GT(res.check.max_velocity_ratio, 2.0);  // the release's overshoot (docs/planning.md)
     }
