@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "print_report.h"
 #include "suites/distance_suite.h"
 #include "suites/plan_suite.h"
 
@@ -39,21 +40,11 @@ Command add_bench(CLI::App& root) {
             if (plan->parsed()) {
               po->progress = [](const std::string& w) { std::cerr << "bench: " << w << "\n"; };
               const auto rows = bench::run_plan_bench(*po);
-              if (*json) {
-                std::cout << bench::to_json(rows).dump(2) << "\n";
-              } else {
-                std::cout << bench::format_table(rows);
-              }
-              return 0;
+              return print_report(rows, *json);
             }
             o->progress = [](const std::string& what) { std::cerr << "bench: " << what << "\n"; };
             const bench::DistanceBenchReport report = bench::run_distance_bench(*o);
-            if (*json) {
-              std::cout << bench::to_json(report).dump(2) << "\n";
-            } else {
-              std::cout << bench::format_table(report);
-            }
-            return 0;
+            return print_report(report, *json);
           }};
 }
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "print_report.h"
 #include "rhap/perception/segmenter.h"
 #include "suites/perceive_suite.h"
 
@@ -46,12 +47,7 @@ Command add_bench_perceive(CLI::App& root) {
             o->map_suite = !*no_map_suite;
             o->progress = [](const std::string& w) { std::cerr << "bench: " << w << "\n"; };
             const bench::PerceiveBenchReport r = bench::run_perceive_bench(*o);
-            if (*json) {
-              std::cout << bench::to_json(r).dump(2) << "\n";
-            } else {
-              std::cout << bench::format_table(r);
-            }
-            return 0;
+            return print_report(r, *json);
           }};
 }
 

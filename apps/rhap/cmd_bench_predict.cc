@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "print_report.h"
 #include "suites/predict_suite.h"
 
 namespace rhap::cli {
@@ -17,12 +18,7 @@ Command add_bench_predict(CLI::App& root) {
   return {app, [o, json] {
             o->progress = [](const std::string& w) { std::cerr << "bench: " << w << "\n"; };
             const bench::PredictBenchReport r = bench::run_predict_bench(*o);
-            if (*json) {
-              std::cout << bench::to_json(r).dump(2) << "\n";
-            } else {
-              std::cout << bench::format_table(r);
-            }
-            return 0;
+            return print_report(r, *json);
           }};
 }
 

@@ -69,6 +69,43 @@ std::vector<Scenario> scenarios() {
 
 }  // namespace
 
+std::pair<MapBenchRow, MapBenchRow> map_bench_rows(
+    const std::string& scenario, const std::vector<perception::StaticMapUpdateReport>& incremental,
+    const std::vector<perception::StaticMapUpdateReport>& full, double map_voxels) {
+  using R = perception::StaticMapUpdateReport;
+  const auto row_of = [&](const std::vector<R>& rs, const std::string& method) {
+    const auto med = [&](auto get) {
+      std::vector<double> v;
+      for (const R& r : rs) v.push_back(static_cast<double>(get(r)));
+      return v.empty() ? 0.0 : median(v);
+    };
+    MapBenchRow row;
+    row.scenario = scenario;
+    row.method = method;
+    row.frames = static_cast<int>(rs.size());
+    row.median.cloud_ms = med([](const R& r) { return r.cloud_ms; });
+    row.median.raycast_ms = med([](const R& r) { return r.raycast_ms; });
+    row.median.filter_ms = med([](const R& r) { return r.filter_ms; });
+    row.median.sdf_ms = med([](const R& r) { return r.sdf_ms; });
+    row.median.floor_ms = med([](const R& r) { return r.floor_ms; });
+    row.median.total_ms = med([](const R& r) { return r.total_ms; });
+    row.rays = med([](const R& r) { return r.rays; });
+    row.raw_flips = med([](const R& r) { return r.raw_flips; });
+    row.sdf_window_fraction = med([&](const R& r) { return r.sdf_window_voxels / map_voxels; });
+    return row;
+  };
+  // Maintained part: per-frame sums of the three stages, then the median.
+  const auto maintained = [](const std::vector<R>& rs) {
+    std::vector<double> v;
+    for (const R& r : rs) v.push_back(r.filter_ms + r.sdf_ms + r.floor_ms);
+    return v.empty() ? 0.0 : median(v);
+  };
+  MapBenchRow inc = row_of(incremental, "incremental"), all = row_of(full, "full");
+  inc.speedup = all.median.total_ms / inc.median.total_ms;
+  inc.maintained_speedup = maintained(full) / maintained(incremental);
+  return {inc, all};
+}
+
 MapBenchReport run_map_bench(const MapBenchOptions& o) {
   MapBenchReport report;
   const int threads = o.threads > 0 ? o.threads : num_threads();
@@ -108,39 +145,8 @@ MapBenchReport run_map_bench(const MapBenchOptions& o) {
         rf.push_back(b);
       }
     }
-    const auto row_of = [&](const std::vector<perception::StaticMapUpdateReport>& rs,
-                            const std::string& method) {
-      MapBenchRow row;
-      row.scenario = sc.name;
-      row.method = method;
-      row.frames = static_cast<int>(rs.size());
-      const auto med = [&](auto get) {
-        std::vector<double> v;
-        for (const auto& r : rs) v.push_back(static_cast<double>(get(r)));
-        return median(v);
-      };
-      using R = perception::StaticMapUpdateReport;
-      row.median.cloud_ms = med([](const R& r) { return r.cloud_ms; });
-      row.median.raycast_ms = med([](const R& r) { return r.raycast_ms; });
-      row.median.filter_ms = med([](const R& r) { return r.filter_ms; });
-      row.median.sdf_ms = med([](const R& r) { return r.sdf_ms; });
-      row.median.floor_ms = med([](const R& r) { return r.floor_ms; });
-      row.median.total_ms = med([](const R& r) { return r.total_ms; });
-      row.rays = med([](const R& r) { return r.rays; });
-      row.raw_flips = med([](const R& r) { return r.raw_flips; });
-      const double n = static_cast<double>(params.geometry.count());
-      row.sdf_window_fraction = med([&](const R& r) { return r.sdf_window_voxels / n; });
-      return row;
-    };
-    MapBenchRow a = row_of(ri, "incremental"), b = row_of(rf, "full");
-    // Maintained part: per-frame sums of the three stages, then the median.
-    const auto maintained = [](const std::vector<perception::StaticMapUpdateReport>& rs) {
-      std::vector<double> v;
-      for (const auto& r : rs) v.push_back(r.filter_ms + r.sdf_ms + r.floor_ms);
-      return median(v);
-    };
-    a.speedup = b.median.total_ms / a.median.total_ms;
-    a.maintained_speedup = maintained(rf) / maintained(ri);
+    const auto [a, b] =
+        map_bench_rows(sc.name, ri, rf, static_cast<double>(params.geometry.count()));
     report.rows.push_back(a);
     report.rows.push_back(b);
   }

@@ -10,7 +10,10 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "rhap/perception/static_map.h"
 
 namespace rhap::bench {
 
@@ -45,6 +48,14 @@ struct MapBenchReport {
   int threads = 1;
   int stride_px = 1;
 };
+
+// The incremental and the full row of one scenario from the per-frame update reports of the two
+// maps on the same frames: medians of every stage, rays, flips and the SDF window fraction
+// (window voxels / map_voxels), and the incremental row's speed-ups over the full one (total, and
+// the maintained part filter + SDF + floor).
+std::pair<MapBenchRow, MapBenchRow> map_bench_rows(
+    const std::string& scenario, const std::vector<perception::StaticMapUpdateReport>& incremental,
+    const std::vector<perception::StaticMapUpdateReport>& full, double map_voxels);
 
 MapBenchReport run_map_bench(const MapBenchOptions& options);
 std::string format_table(const MapBenchReport& report);

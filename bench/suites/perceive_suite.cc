@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <tuple>
 
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
@@ -46,36 +47,6 @@ perception::StaticMapParams room_map_params(const grid::OccupancyGrid3& room, bo
   p.cloud.floor_height_m = 0.12;  // floor returns reach ±5 cm at 4 m (2σ of the depth noise)
   p.incremental = incremental;
   return p;
-}
-
-MapBenchRow map_row(const std::vector<perception::StaticMapUpdateReport>& rs,
-                    const std::string& method, double map_voxels) {
-  using R = perception::StaticMapUpdateReport;
-  const auto med = [&](auto get) {
-    std::vector<double> v;
-    for (const R& r : rs) v.push_back(static_cast<double>(get(r)));
-    return v.empty() ? 0.0 : median(v);
-  };
-  MapBenchRow row;
-  row.scenario = "rendered room";
-  row.method = method;
-  row.frames = static_cast<int>(rs.size());
-  row.median.cloud_ms = med([](const R& r) { return r.cloud_ms; });
-  row.median.raycast_ms = med([](const R& r) { return r.raycast_ms; });
-  row.median.filter_ms = med([](const R& r) { return r.filter_ms; });
-  row.median.sdf_ms = med([](const R& r) { return r.sdf_ms; });
-  row.median.floor_ms = med([](const R& r) { return r.floor_ms; });
-  row.median.total_ms = med([](const R& r) { return r.total_ms; });
-  row.rays = med([](const R& r) { return r.rays; });
-  row.raw_flips = med([](const R& r) { return r.raw_flips; });
-  row.sdf_window_fraction = med([&](const R& r) { return r.sdf_window_voxels / map_voxels; });
-  return row;
-}
-
-double maintained_median(const std::vector<perception::StaticMapUpdateReport>& rs) {
-  std::vector<double> v;
-  for (const auto& r : rs) v.push_back(r.filter_ms + r.sdf_ms + r.floor_ms);
-  return v.empty() ? 0.0 : median(v);
 }
 
 // Frames of `seq` from t = 0 at its frame rate, people with colours and gait phases.
@@ -234,12 +205,8 @@ PerceiveBenchReport run_perceive_bench(const PerceiveBenchOptions& o) {
         rf.push_back(b);
       }
     }
-    const double n = static_cast<double>(room.geometry().count());
-    report.map_incremental = map_row(ri, "incremental", n);
-    report.map_full = map_row(rf, "full", n);
-    report.map_incremental.speedup =
-        report.map_full.median.total_ms / report.map_incremental.median.total_ms;
-    report.map_incremental.maintained_speedup = maintained_median(rf) / maintained_median(ri);
+    std::tie(report.map_incremental, report.map_full) =
+        map_bench_rows("rendered room", ri, rf, static_cast<double>(room.geometry().count()));
   }
   if (o.map_suite) {
     MapBenchOptions mo;
