@@ -73,7 +73,7 @@ build: configure models
 
 run: build
 	mkdir -p out
-	$(RHAP) sim --all --method all --seeds 3 --html out/replay.html
+	$(RHAP) sim --all --method all --seeds 3 --html out/replay.html --plot out/outcome.png
 	@echo "replay: out/replay.html (open it in a browser)"
 
 demo: build

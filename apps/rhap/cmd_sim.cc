@@ -1,5 +1,5 @@
-// rhap sim --scenario NAME|FILE | --all  [--method none|cvm|rhap|all] [--seeds N] [--json]
-//          [--html OUT.html]
+// rhap sim --scenario NAME|FILE | --all  [--method none|cvm|rhap|true-future|all] [--seeds N]
+//          [--people yield-late|give-way|ignore] [--json] [--html OUT.html] [--plot OUT.png]
 // The paper's experiments in simulation: a method × metric table per scenario over seeds.
 #include <algorithm>
 #include <atomic>
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "bar_plot.h"
 #include "commands.h"
 #include "replay_html.h"
 #include "rhap/core/error.h"
@@ -18,6 +19,7 @@
 #include "rhap/io/scenario.h"
 #include "rhap/perception/segmenter.h"
 #include "rhap/sim/episode.h"
+#include "sim_metrics.h"
 
 namespace rhap::cli {
 namespace {
@@ -33,7 +35,12 @@ struct SimOptions {
   int first_seed = 0;
   int jobs = 0;  // 0 = all cores
   bool json = false;
-  bool people_ignore_robot = false;
+  bool people_ignore_robot = false;  // the older spelling of --people ignore
+  std::string people = "yield-late";
+  double yield_distance_m = 0.5;
+  int candidates = 4;
+  double radius_growth_mps = sim::EpisodeParams{}.radius_growth_mps;
+  std::string plot;
   std::string sensing = "oracle";  // rgbd: run oracle and rgbd sensing side by side
   std::string backend = "truth";
   int detect_every = 1;
@@ -52,53 +59,49 @@ std::string resolve(const std::string& name, const std::string& dir) {
               " (known:" + known + ")");
 }
 
-struct Summary {
-  std::string scenario, method, sensing;
+// The rgbd sensing columns of a row (perception and map quality).
+struct RgbdSummary {
   int camera_frames = 0, person_frames_visible = 0, person_frames_reported = 0;
   std::vector<double> perception_ms, map_ms;
   int64_t map_spurious_max = 0, map_missing_max = 0;
-  int runs = 0, runs_with_collision = 0, collisions = 0, goal_reached = 0;
-  std::vector<double> time_to_goal, person_clearance, obstacle_clearance, path, cycle_med,
-      cycle_p99;
-  int replans = 0, recoveries = 0, stops = 0, budget_misses = 0;
 };
 
 double med(std::vector<double> v) { return v.empty() ? NAN : median(v); }
-double minimum(const std::vector<double>& v) {
-  return v.empty() ? NAN : *std::min_element(v.begin(), v.end());
-}
-double maximum(const std::vector<double>& v) {
-  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+
+nlohmann::json row_json(const RunSummary& s, const RgbdSummary& g) {
+  nlohmann::json j = s.json(true);
+  j["camera_frames"] = g.camera_frames;
+  j["visible_people_reported_fraction"] =
+      g.person_frames_visible ? double(g.person_frames_reported) / g.person_frames_visible : NAN;
+  j["perception_median_ms"] = med(g.perception_ms);
+  j["map_update_median_ms"] = med(g.map_ms);
+  j["map_spurious_voxels_max"] = g.map_spurious_max;
+  j["map_missing_voxels_max"] = g.map_missing_max;
+  return j;
 }
 
-nlohmann::json row_json(const Summary& s) {
-  return {
-      {"scenario", s.scenario},
-      {"method", s.method},
-      {"sensing", s.sensing},
-      {"camera_frames", s.camera_frames},
-      {"visible_people_reported_fraction",
-       s.person_frames_visible ? double(s.person_frames_reported) / s.person_frames_visible : NAN},
-      {"perception_median_ms", med(s.perception_ms)},
-      {"map_update_median_ms", med(s.map_ms)},
-      {"map_spurious_voxels_max", s.map_spurious_max},
-      {"map_missing_voxels_max", s.map_missing_max},
-      {"runs", s.runs},
-      {"collisions", s.collisions},
-      {"runs_with_collision", s.runs_with_collision},
-      {"goal_reached", s.goal_reached},
-      {"goal_reached_fraction", s.runs ? static_cast<double>(s.goal_reached) / s.runs : 0.0},
-      {"time_to_goal_median_s", med(s.time_to_goal)},
-      {"min_person_clearance_m", minimum(s.person_clearance)},
-      {"median_min_person_clearance_m", med(s.person_clearance)},
-      {"min_obstacle_clearance_m", minimum(s.obstacle_clearance)},
-      {"path_length_median_m", med(s.path)},
-      {"replans", s.replans},
-      {"recoveries", s.recoveries},
-      {"stops", s.stops},
-      {"budget_misses", s.budget_misses},
-      {"cycle_median_ms", med(s.cycle_med)},
-      {"cycle_p99_ms", maximum(s.cycle_p99)}};
+// Collisions and forced yields per method per scenario, as grouped bars.
+void write_outcome_plot(const std::string& path, const std::vector<RunSummary>& rows,
+                        const std::string& people) {
+  std::vector<std::string> groups, methods;
+  for (const auto& r : rows) {
+    if (std::find(groups.begin(), groups.end(), r.scenario) == groups.end())
+      groups.push_back(r.scenario);
+    if (std::find(methods.begin(), methods.end(), r.method) == methods.end())
+      methods.push_back(r.method);
+  }
+  BarChart collisions{"runs with a collision (" + people + " people)", "runs", groups, methods, {}};
+  BarChart yields{"runs with a forced yield", "runs", groups, methods, {}};
+  collisions.values.assign(methods.size(), std::vector<double>(groups.size(), NAN));
+  yields.values = collisions.values;
+  for (const auto& r : rows) {
+    const size_t g = std::find(groups.begin(), groups.end(), r.scenario) - groups.begin();
+    const size_t m = std::find(methods.begin(), methods.end(), r.method) - methods.begin();
+    const nlohmann::json j = r.json(false);
+    collisions.values[m][g] = j["runs_with_collision"].get<double>();
+    yields.values[m][g] = j["runs_with_forced_yield"].get<double>();
+  }
+  write_bar_charts(path, {collisions, yields});
 }
 
 int run_sim(const SimOptions& o) {
@@ -109,14 +112,21 @@ int run_sim(const SimOptions& o) {
   std::vector<pipeline::PredictionMode> modes;
   if (o.method == "all") {
     modes = {pipeline::PredictionMode::kNone, pipeline::PredictionMode::kCvm,
-             pipeline::PredictionMode::kRhap};
+             pipeline::PredictionMode::kRhap, pipeline::PredictionMode::kTrueFuture};
   } else {
     modes = {pipeline::parse_prediction_mode(o.method)};
   }
   std::vector<io::Scenario> scenarios;
   for (const auto& n : names) scenarios.push_back(io::read_scenario(resolve(n, o.scenario_dir)));
-  std::vector<Summary> rows;
+  const sim::RobotResponse people =
+      o.people_ignore_robot ? sim::RobotResponse::kIgnore : sim::parse_robot_response(o.people);
+  check(std::isfinite(o.yield_distance_m) && o.yield_distance_m > 0.05, "--yield-distance",
+        "must be > 0.05 m (the stopping distance)");
+  check(o.candidates >= 1, "--candidates", "must be >= 1");
+  std::vector<RunSummary> rows;
+  std::vector<RgbdSummary> rgbd_rows;
   std::vector<sim::EpisodeResult> recorded;
+  nlohmann::json run_rows = nlohmann::json::array();
   int done = 0;
   Stopwatch clock;
   // Every (scenario, method, seed) run is independent: run them on `jobs` threads, then
@@ -145,7 +155,10 @@ int run_sim(const SimOptions& o) {
       const Task& task = tasks[t];
       sim::EpisodeParams ep;
       ep.record = !o.html.empty() && task.k == 0;
-      ep.people_give_way = !o.people_ignore_robot;
+      ep.people = people;
+      ep.yield_distance_m = o.yield_distance_m;
+      ep.candidates = o.candidates;
+      ep.radius_growth_mps = o.radius_growth_mps;
       ep.sensing = task.sensing;
       ep.backend = o.backend;
       ep.detect_every = o.detect_every;
@@ -182,75 +195,81 @@ int run_sim(const SimOptions& o) {
     if (rows.empty() || rows.back().scenario != r.scenario || rows.back().method != r.method ||
         rows.back().sensing != sensing) {
       rows.emplace_back();
+      rgbd_rows.emplace_back();
       rows.back().scenario = r.scenario;
       rows.back().method = r.method;
       rows.back().sensing = sensing;
     }
-    Summary& s = rows.back();
     const sim::EpisodeMetrics& m = r.metrics;
-    ++s.runs;
-    s.collisions += m.collisions;
-    s.runs_with_collision += m.collisions > 0;
-    s.goal_reached += m.goal_reached;
-    if (m.goal_reached) s.time_to_goal.push_back(m.time_to_goal_s);
-    if (std::isfinite(m.min_person_clearance_m))
-      s.person_clearance.push_back(m.min_person_clearance_m);
-    s.obstacle_clearance.push_back(m.min_obstacle_clearance_m);
-    s.path.push_back(m.path_length_m);
-    s.cycle_med.push_back(m.cycle_median_ms);
-    s.cycle_p99.push_back(m.cycle_p99_ms);
-    s.replans += m.replans;
-    s.recoveries += m.recoveries;
-    s.stops += m.stops;
-    s.budget_misses += m.budget_misses;
-    s.camera_frames += m.camera_frames;
-    s.person_frames_visible += m.person_frames_visible;
-    s.person_frames_reported += m.person_frames_reported;
-    if (m.camera_frames) s.perception_ms.push_back(m.perception_median_ms);
-    if (m.map_frames) s.map_ms.push_back(m.map_median_ms);
-    s.map_spurious_max = std::max(s.map_spurious_max, m.map_spurious_voxels_max);
-    s.map_missing_max = std::max(s.map_missing_max, m.map_missing_voxels_max);
+    rows.back().runs.push_back(m);
+    RgbdSummary& g = rgbd_rows.back();
+    g.camera_frames += m.camera_frames;
+    g.person_frames_visible += m.person_frames_visible;
+    g.person_frames_reported += m.person_frames_reported;
+    if (m.camera_frames) g.perception_ms.push_back(m.perception_median_ms);
+    if (m.map_frames) g.map_ms.push_back(m.map_median_ms);
+    g.map_spurious_max = std::max(g.map_spurious_max, m.map_spurious_voxels_max);
+    g.map_missing_max = std::max(g.map_missing_max, m.map_missing_voxels_max);
+    nlohmann::json run = {
+        {"scenario", r.scenario}, {"method", r.method}, {"sensing", sensing}, {"seed", r.seed}};
+    run.update(run_metrics_json(m, false));
+    run_rows.push_back(std::move(run));
     if (!r.frames.empty()) recorded.push_back(std::move(r));
   }
   std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
   if (o.json) {
     nlohmann::json j;
     j["seeds"] = o.seeds;
-    for (const auto& s : rows) j["rows"].push_back(row_json(s));
+    j["people"] = sim::to_string(people);
+    for (size_t i = 0; i < rows.size(); ++i) j["rows"].push_back(row_json(rows[i], rgbd_rows[i]));
+    j["runs"] = run_rows;  // per run, without timing: reproducible from the seeds
     std::cout << j.dump(2) << "\n";
   } else {
     std::string current;
-    for (const auto& s : rows) {
+    std::printf("\npeople: %s (yield distance %.2f m), %d candidates per re-plan\n",
+                sim::to_string(people), o.yield_distance_m, o.candidates);
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const RunSummary& s = rows[i];
+      const RgbdSummary& g = rgbd_rows[i];
       if (s.scenario != current) {
         current = s.scenario;
         std::printf("\n%s (%d seeds)\n", current.c_str(), o.seeds);
         std::printf(
-            "  method  sensing  collisions (runs)  goal   t_goal s  min clear person m (median)  "
-            "min clear obst m  path m  replans  recov  stops  cycle ms med / p99\n");
+            "  method       sensing  collisions (runs) r→p/p→r  forced yields (runs)  goal   "
+            "t_goal s  min clear m (median)  mean dist m  intimate  path m  irreg rad/m  "
+            "evasions  stops  cycle ms med / p99\n");
       }
-      const nlohmann::json r = row_json(s);
+      const nlohmann::json r = row_json(s, g);
       std::printf(
-          "  %-6s  %-7s  %4d (%2d/%2d)        %3.0f%%  %7.1f   %7.2f (%5.2f)               "
-          "%6.2f        %6.2f  %7d  %5d  %5d  %6.2f / %6.2f\n",
-          s.method.c_str(), s.sensing.c_str(), s.collisions, s.runs_with_collision, s.runs,
-          100.0 * r["goal_reached_fraction"].get<double>(),
+          "  %-11s  %-7s  %4d (%2d/%2d)     %3d/%-3d  %4d (%2d/%2d)         %3.0f%%  %7.1f   "
+          "%6.2f (%5.2f)        %6.2f     %5.1f%%  %6.2f  %7.2f      %6d  %5d  %6.2f / %6.2f\n",
+          s.method.c_str(), s.sensing.c_str(), r["collisions"].get<int>(),
+          r["runs_with_collision"].get<int>(), r["runs"].get<int>(),
+          r["robot_into_person"].get<int>(), r["person_into_robot"].get<int>(),
+          r["forced_yields"].get<int>(), r["runs_with_forced_yield"].get<int>(),
+          r["runs"].get<int>(), 100.0 * r["goal_reached_fraction"].get<double>(),
           r["time_to_goal_median_s"].get<double>(), r["min_person_clearance_m"].get<double>(),
           r["median_min_person_clearance_m"].get<double>(),
-          r["min_obstacle_clearance_m"].get<double>(), r["path_length_median_m"].get<double>(),
-          s.replans, s.recoveries, s.stops, r["cycle_median_ms"].get<double>(),
+          r["mean_person_distance_m"].get<double>(), 100.0 * r["intimate_share"].get<double>(),
+          r["path_length_median_m"].get<double>(), r["path_irregularity_rad_per_m"].get<double>(),
+          r["evasions"].get<int>(), r["stops"].get<int>(), r["cycle_median_ms"].get<double>(),
           r["cycle_p99_ms"].get<double>());
-      if (s.camera_frames)
+      if (g.camera_frames)
         std::printf(
             "          rgbd: %d camera frames, visible people reported %.1f%%, perception %.1f ms "
             "median; map update %.1f ms median, at most %lld spurious / %lld missing voxels\n",
-            s.camera_frames, 100.0 * r["visible_people_reported_fraction"].get<double>(),
+            g.camera_frames, 100.0 * r["visible_people_reported_fraction"].get<double>(),
             r["perception_median_ms"].get<double>(), r["map_update_median_ms"].get<double>(),
-            static_cast<long long>(s.map_spurious_max), static_cast<long long>(s.map_missing_max));
+            static_cast<long long>(g.map_spurious_max), static_cast<long long>(g.map_missing_max));
     }
+  }
+  if (!o.plot.empty()) {
+    write_outcome_plot(o.plot, rows, sim::to_string(people));
+    std::cerr << "rhap sim: wrote " << o.plot << "\n";
   }
   if (!o.html.empty()) {
     nlohmann::json summary = nlohmann::json::array();
-    for (const auto& s : rows) summary.push_back(row_json(s));
+    for (size_t i = 0; i < rows.size(); ++i) summary.push_back(row_json(rows[i], rgbd_rows[i]));
     write_replay_html(o.html, scenarios, recorded, summary);
     std::cerr << "rhap sim: wrote " << o.html << "\n";
   }
@@ -267,16 +286,32 @@ Command add_sim(CLI::App& root) {
                   "scenario name (change_of_places, change_of_places_obstacle, multi_goal, "
                   "narrow_passage, half_wall) or YAML file; repeatable");
   app->add_flag("--all", o->all, "run all five scenarios");
-  app->add_option("--method", o->method, "none, cvm, rhap or all")->default_val("all");
+  app->add_option("--method", o->method,
+                  "none, cvm, rhap, true-future (the planner is handed the people's true "
+                  "unobstructed futures: the bound of prediction) or all")
+      ->default_val("all");
   app->add_option("--seeds", o->seeds, "runs per scenario and method")->default_val(5);
   app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
   app->add_option("--jobs", o->jobs, "runs in parallel (0 = all cores; 1 for timing)")
       ->default_val(0);
   app->add_option("--scenarios-dir", o->scenario_dir, "where scenario names are looked up")
       ->capture_default_str();
-  app->add_flag("--people-ignore-robot", o->people_ignore_robot,
-                "people walk as if the robot were not there (default: they give way at close "
-                "range)");
+  app->add_option("--people", o->people,
+                  "how people respond to the robot: yield-late (walk their route, only brake "
+                  "for a robot in their way), give-way (also step around it) or ignore")
+      ->capture_default_str();
+  app->add_option("--yield-distance", o->yield_distance_m,
+                  "yield-late: people brake for a robot closer than this (m, surface to surface)")
+      ->capture_default_str();
+  app->add_flag("--people-ignore-robot", o->people_ignore_robot, "the same as --people ignore");
+  app->add_option(
+         "--candidates", o->candidates,
+         "initialisations optimised per re-plan (1: warm start only, the release's policy)")
+      ->capture_default_str();
+  app->add_option("--radius-growth", o->radius_growth_mps,
+                  "growth of the composited person radius per second of prediction time (m/s)")
+      ->capture_default_str();
+  app->add_option("--plot", o->plot, "write a PNG of collisions and forced yields per method");
   app->add_option("--sensing", o->sensing,
                   "oracle (true positions + noise), or rgbd: rendered head-camera frames → "
                   "segmentation → tracks, run side by side with oracle")

@@ -7,6 +7,7 @@
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/collapse.h"
+#include "sim_metrics.h"
 
 namespace rhap::cli {
 namespace {
@@ -58,19 +59,10 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
     run["method"] = r.method;
     run["seed"] = r.seed;
     const auto& m = r.metrics;
-    run["metrics"] = {{"collisions", m.collisions},
-                      {"person_collisions", m.person_collisions},
-                      {"obstacle_collisions", m.obstacle_collisions},
-                      {"goal_reached", m.goal_reached},
-                      {"time_to_goal_s", std::isfinite(m.time_to_goal_s) ? m.time_to_goal_s : -1},
-                      {"min_person_clearance_m", r3(m.min_person_clearance_m)},
-                      {"min_obstacle_clearance_m", r3(m.min_obstacle_clearance_m)},
-                      {"path_length_m", r3(m.path_length_m)},
-                      {"replans", m.replans},
-                      {"recoveries", m.recoveries},
-                      {"stops", m.stops},
-                      {"cycle_median_ms", r3(m.cycle_median_ms)},
-                      {"cycle_p99_ms", r3(m.cycle_p99_ms)}};
+    // The table's names (sim_metrics.h), NaN as -1 for the page.
+    run["metrics"] = run_metrics_json(r.metrics, true);
+    for (auto& [k, v] : run["metrics"].items())
+      if (v.is_number_float()) v = std::isfinite(v.get<double>()) ? r3(v.get<double>()) : -1.0;
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& f : r.frames) {
       nlohmann::json fj;
@@ -97,6 +89,8 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
       for (const Vec2& p : f.plan) plan.push_back(xy(p));
       fj["plan"] = plan;
       fj["collision"] = f.collision;
+      fj["yielding"] = f.yielding;
+      fj["evading"] = f.evading;
       fj["action"] = f.action;
       frames.push_back(std::move(fj));
     }

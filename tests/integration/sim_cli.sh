@@ -15,10 +15,16 @@ source "$(dirname "$0")/lib.bash"
   --html "$dir/replay.html" >"$dir/sim.json" 2>"$dir/err.txt"
 check '$py -c "
 import json; j=json.load(open(\"$dir/sim.json\"))
-rows=j[\"rows\"]; assert len(rows)==3
-assert {r[\"method\"] for r in rows}=={\"none\",\"cvm\",\"rhap\"}
-for r in rows: assert r[\"scenario\"]==\"change_of_places\" and isinstance(r[\"collisions\"], int)"' \
-  "--json rows carry scenario, method and collisions"
+rows=j[\"rows\"]; assert len(rows)==4
+assert {r[\"method\"] for r in rows}=={\"none\",\"cvm\",\"rhap\",\"true-future\"}
+assert j[\"people\"]==\"yield-late\"
+for r in rows:
+  assert r[\"scenario\"]==\"change_of_places\" and isinstance(r[\"collisions\"], int)
+  for k in (\"forced_yields\",\"robot_into_person\",\"person_into_robot\",\"intimate_share\",
+            \"personal_share\",\"social_share\",\"mean_person_distance_m\",\"evasions\",
+            \"path_irregularity_rad_per_m\",\"jerk_mean_mps3\",\"time_to_goal_median_s\"): assert k in r, k
+assert len(j[\"runs\"])==4 and \"cycle_median_ms\" not in j[\"runs\"][0]"' \
+  "--json rows carry scenario, method, collisions, forced yields and the social metrics; four methods"
 check 'grep -q "runs" "$dir/err.txt"' "progress on stderr"
 check '[ -s "$dir/replay.html" ] && ! grep -q "https\?://" "$dir/replay.html"' \
   "replay written, self-contained (no network references)"
@@ -30,6 +36,12 @@ check 'grep -q "multi_goal" "$dir/table.txt" && grep -q "rhap" "$dir/table.txt"'
 expect 2 "no_such" -- "$rhap" sim --scenario no_such
 expect 2 "unknown" -- "$rhap" sim --scenario change_of_places --method oracle
 expect 2 "seeds" -- "$rhap" sim --scenario change_of_places --seeds 0
+expect 2 "polite" -- "$rhap" sim --scenario change_of_places --people polite
+expect 2 "candidates" -- "$rhap" sim --scenario change_of_places --candidates 0
+"$rhap" sim --scenario change_of_places --method rhap --seeds 1 --people give-way \
+  --plot "$dir/outcome.png" >"$dir/gw.txt" 2>/dev/null
+check 'grep -q "people: give-way" "$dir/gw.txt" && [ -s "$dir/outcome.png" ]' \
+  "--people give-way in the table header; --plot writes a PNG"
 printf 'scene: %s/examples/scenes/ihm_hall.yaml\nstart: [0,0,0,0,0,0,0,0]\ngoal: [1,0,0,0,0,0,0,0]\nwings: 2\n' "$src" > "$dir/bad.yaml"
 expect 2 "wings" -- "$rhap" sim --scenario "$dir/bad.yaml"
 

@@ -47,6 +47,7 @@ TEST(Walkers, FollowTheirRouteAroundObstaclesAtHumanSpeeds) {
 TEST(Walkers, GiveWayToTheRobotOnlyAtCloseRange) {
   const auto sdf = arena_sdf();
   WalkerParams p;
+  p.robot_response = RobotResponse::kGiveWay;
   WalkerSpec spec;
   spec.id = 1;
   spec.start_m = Vec2(0.6, -2.0);
@@ -75,6 +76,99 @@ TEST(Walkers, GiveWayToTheRobotOnlyAtCloseRange) {
   }
 }
 
+// Yield-late walkers (the default): they never step aside; a robot in their corridor ahead makes
+// them brake to a stop short of it (a forced yield, counted once); a robot beside their path, or
+// behind them, changes nothing. Ignoring walkers walk through it.
+TEST(Walkers, YieldLateWalkersBrakeForARobotInTheirWayAndNeverStepAside) {
+  const auto sdf = arena_sdf();
+  WalkerSpec spec;
+  spec.id = 1;
+  spec.start_m = Vec2(0.6, -2.0);
+  spec.route = {0};  // up to the door, straight past x ≈ 0.5
+  spec.speed_mps = 1.2;
+  struct Case {
+    RobotResponse response;
+    Vec2 robot;
+    bool yields;
+  };
+  for (const Case& c : {Case{RobotResponse::kYieldLate, Vec2(0.5, 0.5), true},
+                        Case{RobotResponse::kYieldLate, Vec2(1.5, 0.5), false},
+                        Case{RobotResponse::kIgnore, Vec2(0.5, 0.5), false}}) {
+    WalkerParams p;
+    p.robot_response = c.response;
+    WalkerWorld world(sdf, oxford_ihm_goals(), p, 3);
+    WalkerWorld alone(sdf, oxford_ihm_goals(), p, 3);
+    world.add(spec);
+    alone.add(spec);
+    const Disc robot{c.robot, 0.25};
+    double closest = INFINITY, deviation = 0.0;
+    std::vector<Vec2> walked, alone_path;
+    for (int i = 0; i < 100; ++i) {
+      world.step(0.05, {robot});
+      alone.step(0.05);
+      const WalkerState& w = world.walkers()[0];
+      closest = std::min(closest, (w.position_m - c.robot).norm() - 0.25 - p.radius_m);
+      deviation = std::max(deviation, (w.position_m - alone.walkers()[0].position_m).norm());
+      walked.push_back(w.position_m);
+      alone_path.push_back(alone.walkers()[0].position_m);
+    }
+    // How far the walker ever was from the path it walks alone (stepping aside would show).
+    double lateral = 0.0;
+    for (const Vec2& a : walked) {
+      double d = INFINITY;
+      for (const Vec2& b : alone_path) d = std::min(d, (a - b).norm());
+      lateral = std::max(lateral, d);
+    }
+    const WalkerState& w = world.walkers()[0];
+    if (c.yields) {
+      EXPECT_EQ(w.forced_yields, 1);
+      EXPECT_TRUE(w.yielding);
+      EXPECT_GT(closest, 0.0);                 // never touched the robot
+      EXPECT_LT(closest, p.yield_distance_m);  // ... but came within the yield distance
+      EXPECT_LT(lateral, 0.05);                // and did not step aside (a sidestep: > 0.3 m)
+      EXPECT_LT(w.velocity_mps.norm(), 0.05);  // stands, waiting
+    } else {
+      EXPECT_EQ(w.forced_yields, 0);
+      EXPECT_LT(deviation, 1e-9);
+    }
+    if (c.response == RobotResponse::kIgnore) EXPECT_LT(closest, 0.0);  // walks through it
+  }
+  // The robot steps out of the way: the walker carries on; a second block is a second yield.
+  WalkerParams p;
+  WalkerWorld world(sdf, oxford_ihm_goals(), p, 3);
+  world.add(spec);
+  for (int i = 0; i < 60; ++i) world.step(0.05, {Disc{Vec2(0.5, 0.5), 0.25}});
+  ASSERT_EQ(world.walkers()[0].forced_yields, 1);
+  for (int i = 0; i < 40; ++i) world.step(0.05, {Disc{Vec2(1.6, 0.5), 0.25}});
+  EXPECT_GT(world.walkers()[0].velocity_mps.norm(), 0.8);
+  EXPECT_FALSE(world.walkers()[0].yielding);
+  const double y = world.walkers()[0].position_m.y();
+  for (int i = 0; i < 60; ++i) world.step(0.05, {Disc{Vec2(0.5, y + 1.0), 0.25}});
+  EXPECT_EQ(world.walkers()[0].forced_yields, 2);
+  EXPECT_EQ(to_string(parse_robot_response("yield-late")), std::string("yield-late"));
+  EXPECT_THROW(parse_robot_response("polite"), Error);
+}
+
+// A copy of the world carries on exactly as the original does without the robot (the true
+// future the true-future method is handed).
+TEST(Walkers, ACopyOfTheWorldFollowsTheSameFuture) {
+  const auto sdf = arena_sdf();
+  WalkerWorld world(sdf, oxford_ihm_goals(), WalkerParams{}, 5);
+  WalkerSpec spec;
+  spec.id = 1;
+  spec.start_m = oxford_ihm_goals()[0];
+  world.add(spec);  // random goals and pauses: the copy must share the random stream's state
+  for (int i = 0; i < 50; ++i) world.step(0.05);
+  WalkerWorld copy = world;
+  for (int i = 0; i < 400; ++i) {
+    world.step(0.05);
+    copy.step(0.05);
+  }
+  EXPECT_EQ(copy.walkers()[0].position_m, world.walkers()[0].position_m);
+  EXPECT_EQ(copy.walkers()[0].goals_reached, world.walkers()[0].goals_reached);
+  EXPECT_GE(world.walkers()[0].goals_reached, 1);
+}
+
 TEST(Walkers, BadInputIsAnError) {
   const auto sdf = arena_sdf();
   EXPECT_THROW(WalkerWorld(sdf, {Vec2(0.0, 0.0), Vec2(-0.45, -1.7)}, WalkerParams{}, 1),
@@ -90,6 +184,9 @@ TEST(Walkers, BadInputIsAnError) {
   WalkerParams p;
   p.speed_max_mps = 0.5;  // below speed_min
   EXPECT_THROW(WalkerWorld(sdf, oxford_ihm_goals(), p, 1), Error);
+  WalkerParams q;
+  q.yield_distance_m = 0.01;  // inside the stopping distance
+  EXPECT_THROW(WalkerWorld(sdf, oxford_ihm_goals(), q, 1), Error);
 }
 
 // The acceptance tests on generated Oxford-IHM-like data: goal discovery finds the true

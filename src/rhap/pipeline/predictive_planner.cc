@@ -15,6 +15,8 @@ const char* to_string(PredictionMode m) {
       return "cvm";
     case PredictionMode::kRhap:
       return "rhap";
+    case PredictionMode::kTrueFuture:
+      return "true-future";
   }
   return "unknown";
 }
@@ -23,7 +25,8 @@ PredictionMode parse_prediction_mode(const std::string& name) {
   if (name == "none") return PredictionMode::kNone;
   if (name == "cvm") return PredictionMode::kCvm;
   if (name == "rhap") return PredictionMode::kRhap;
-  throw Error("prediction mode '" + name + "' is unknown; use none, cvm or rhap");
+  if (name == "true-future") return PredictionMode::kTrueFuture;
+  throw Error("prediction mode '" + name + "' is unknown; use none, cvm, rhap or true-future");
 }
 
 void PipelineParams::validate() const {
@@ -70,10 +73,23 @@ void PredictivePlanner::observe(const std::vector<PersonObservation>& observatio
   }
 }
 
+void PredictivePlanner::set_true_futures(distance::Predictions futures, std::vector<int> ids) {
+  const std::string where = "PredictivePlanner::set_true_futures";
+  check(futures.people.size() == ids.size(), where, "one id per person is needed");
+  futures.validate();
+  true_futures_ = std::move(futures);
+  true_future_ids_ = std::move(ids);
+}
+
 distance::Predictions PredictivePlanner::predict(double t_s, const VecX& q, std::vector<int>* ids,
                                                  std::vector<int>* goals) const {
   const distance::CompositeParams& cp = params_.composite;
   distance::Predictions out;
+  if (params_.mode == PredictionMode::kTrueFuture) {
+    *ids = true_future_ids_;
+    goals->assign(ids->size(), -1);
+    return true_futures_;
+  }
   out.t0_s = t_s;
   for (const auto& [id, track] : tracks_) {
     (void)id;
@@ -132,6 +148,11 @@ CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
   report.predict_ms = sw.elapsed_ms();
   sw = Stopwatch();
   field_->update(report.predictions);
+  std::vector<planning::MovingObstacle> moving;
+  for (const distance::PersonPrediction& p : report.predictions.people)
+    moving.push_back({report.predictions.t0_s, params_.composite.dt_s, p.positions_m,
+                      params_.composite.person.radius_m});
+  planner_.set_moving_obstacles(std::move(moving));
   report.composite_ms = sw.elapsed_ms();
   sw = Stopwatch();
   report.plan = planner_.cycle(t_s, q, v);

@@ -7,7 +7,11 @@
 //   none: each person composited at the last observed position, held for the whole horizon;
 //   cvm:  p(t_now + k·dt) = p_last + v·(t_now − t_last + k·dt), v from the track's velocity fit;
 //   rhap: the GP predictor (intention + GPMP2 on the 2-D floor field, the robot's current
-//         position in its robot factor, as in the paper), read at t_now + k·dt.
+//         position in its robot factor, as in the paper), read at t_now + k·dt;
+//   true-future: the caller hands over each person's future (set_true_futures; a simulator's
+//         ground truth): the upper bound of what prediction can give this planner.
+// The composited people are also handed to the planner as moving obstacles (its left/right
+// candidates, receding_horizon.h).
 #include <map>
 #include <memory>
 #include <string>
@@ -21,9 +25,9 @@
 
 namespace rhap::pipeline {
 
-enum class PredictionMode { kNone, kCvm, kRhap };
+enum class PredictionMode { kNone, kCvm, kRhap, kTrueFuture };
 const char* to_string(PredictionMode m);
-// "none" | "cvm" | "rhap" (rhap::Error otherwise).
+// "none" | "cvm" | "rhap" | "true-future" (rhap::Error otherwise).
 PredictionMode parse_prediction_mode(const std::string& name);
 
 struct PipelineParams {
@@ -70,6 +74,9 @@ class PredictivePlanner {
   // and the 2-D floor field for the predictor. rhap::Error when either is null.
   void update_map(std::shared_ptr<const distance::DistanceField3> static_field,
                   std::shared_ptr<const distance::DistanceField2> floor_field);
+  // kTrueFuture: the people's futures for the next cycle, positions at t0_s + k·dt_s of the
+  // composite's timesteps (validated: rhap::Error on bad input, keeping the previous ones).
+  void set_true_futures(distance::Predictions futures, std::vector<int> ids);
   // One cycle at t_s with the robot's configuration and velocity (planner coordinates).
   CycleReport cycle(double t_s, const VecX& q, const VecX& v);
   const planning::RecedingHorizonPlanner& planner() const { return planner_; }
@@ -89,6 +96,8 @@ class PredictivePlanner {
   planning::RecedingHorizonPlanner planner_;
   prediction::GpPredictor predictor_;
   std::map<int, prediction::TrackHistory> tracks_;
+  distance::Predictions true_futures_;
+  std::vector<int> true_future_ids_;
 };
 
 }  // namespace rhap::pipeline

@@ -1,7 +1,10 @@
 #include "rhap/planning/receding_horizon.h"
 
+#include <omp.h>
 #include <algorithm>
 #include <cmath>
+
+#include "rhap/core/parallel.h"
 
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
@@ -26,6 +29,12 @@ void RecedingHorizonParams::validate() const {
         "goal tolerances must be > 0");
   check(std::isfinite(cycle_budget_ms) && cycle_budget_ms > 0, where,
         "cycle_budget_ms must be > 0");
+  check(std::isfinite(model_ms_per_state_iteration) && model_ms_per_state_iteration >= 0, where,
+        "model_ms_per_state_iteration must be >= 0");
+  check(candidates >= 1, where, "candidates must be >= 1");
+  check(candidate_threads >= 0, where, "candidate_threads must be >= 0 (0: the OpenMP setting)");
+  check(std::isfinite(pass_margin_m) && pass_margin_m >= 0, where, "pass_margin_m must be >= 0");
+  evasion.validate();
 }
 
 const char* to_string(CycleAction a) {
@@ -40,6 +49,8 @@ const char* to_string(CycleAction a) {
       return "recovered";
     case CycleAction::kKeptAfterFailedReplan:
       return "kept_after_failed_replan";
+    case CycleAction::kEvaded:
+      return "evaded";
     case CycleAction::kStopped:
       return "stopped";
   }
@@ -72,6 +83,7 @@ void RecedingHorizonPlanner::set_goal(const VecX& goal_q) {
   goal_q_ = goal_q;
   has_goal_ = true;
   has_trajectory_ = false;
+  evading_ = false;
   failed_attempts_ = 0;
 }
 
@@ -126,7 +138,8 @@ double RecedingHorizonPlanner::remaining_obstacle_cost(const Trajectory& t, doub
 }
 
 bool RecedingHorizonPlanner::collision_free_from(const Trajectory& t, double t_s,
-                                                 double* min_clearance_m) const {
+                                                 double* min_clearance_m,
+                                                 double hold_until_s) const {
   const double end = t.time(t.size() - 1);
   const double step = t.dt_s / params_.check_per_interval;
   double min_c = INFINITY;
@@ -138,68 +151,159 @@ bool RecedingHorizonPlanner::collision_free_from(const Trajectory& t, double t_s
     min_c = std::min(min_c, dist.minCoeff());
     if (tt >= end) break;
   }
+  if (hold_until_s > std::max(end, t_s))
+    min_c = std::min(min_c, hold_clearance(*robot_, *field_, t.q(t.size() - 1), std::max(end, t_s),
+                                           hold_until_s, step));
   if (min_clearance_m) *min_clearance_m = min_c;
   return min_c >= 0.0;
 }
 
-PlanResult RecedingHorizonPlanner::solve(double t_s, const VecX& q, const VecX& v, bool warm) {
-  // A base path guess (when given) for cold starts, and its length for the time estimate.
-  std::vector<Vec2> path;
+double RecedingHorizonPlanner::footprint_radius_m(const VecX& q) const {
+  std::vector<Vec3> c;
+  robot_->sphere_centres(q, &c);
+  double r = 0.0;
+  for (size_t s = 0; s < c.size(); ++s)
+    r = std::max(r, (c[s].head<2>() - q.head<2>()).norm() + robot_->spheres()[s].radius_m);
+  return r;
+}
+
+void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const VecX& v, bool warm,
+                                             std::vector<PlanRequest>* requests,
+                                             std::vector<Trajectory>* inits) const {
   const bool se2 = robot_->base_type() == robot::BaseType::kPlanarSE2;
-  if (!(warm && has_trajectory_) && base_guess_ && se2) path = base_guess_(q.head<2>());
-  double T = estimate_time_s(q);
-  std::vector<double> arc;
-  if (path.size() >= 2) {
-    arc.assign(path.size(), 0.0);
-    for (size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
-    const VecX& vmax = robot_->limits().velocity_max;
-    T = std::max(T, arc.back() / (params_.speed_fraction * std::min(vmax[0], vmax[1])));
-  }
-  const int n = std::clamp(static_cast<int>(std::ceil(T / params_.support_dt_s - 1e-9)) + 1,
-                           params_.min_states, params_.max_states);
-  PlanRequest r;
-  r.start_q = q;
-  r.start_v = v;
-  r.goal_q = goal_q_;
-  r.total_time_s = T;
-  r.num_states = n;
-  r.t0_s = t_s;
-  Trajectory init = straight_line(q, goal_q_, t_s, T, n, robot_->base_type(),
-                                  params_.planner.qc * MatX::Identity(q.size(), q.size()));
-  VecX qq, vv;
+  const int K = params_.candidates;
+  const MatX Qc = params_.planner.qc * MatX::Identity(q.size(), q.size());
+  const auto request = [&](double T, int n) {
+    PlanRequest r;
+    r.start_q = q;
+    r.start_v = v;
+    r.goal_q = goal_q_;
+    r.total_time_s = T;
+    r.num_states = n;
+    r.t0_s = t_s;
+    return r;
+  };
+  const auto states_for = [&](double T) {
+    return std::clamp(static_cast<int>(std::ceil(T / params_.support_dt_s - 1e-9)) + 1,
+                      params_.min_states, params_.max_states);
+  };
+  const auto add = [&](const PlanRequest& r, Trajectory init) {
+    if (static_cast<int>(inits->size()) >= K) return;
+    init.states[0] << q, v;
+    init.states[init.size() - 1].head(q.size()) = goal_q_;
+    requests->push_back(r);
+    inits->push_back(std::move(init));
+  };
+  const double T = estimate_time_s(q);
+  // 1. Warm start: the previous solution read at the new support times.
   if (warm && has_trajectory_) {
-    // Warm start: the previous solution read at the new support times.
+    const int n = states_for(T);
+    Trajectory init = straight_line(q, goal_q_, t_s, T, n, robot_->base_type(), Qc);
+    VecX qq, vv;
     for (int k = 1; k < n; ++k) {
       trajectory_.at(t_s + k * init.dt_s, &qq, &vv);
       init.states[k] << qq, vv;
     }
-  } else if (arc.size() >= 2 && arc.back() > 1e-6) {
+    add(request(T, n), std::move(init));
+  }
+  // 2. The base path guess (when given), else the straight line.
+  std::vector<Vec2> path;
+  if (base_guess_ && se2) path = base_guess_(q.head<2>());
+  std::vector<double> arc;
+  double T_cold = T;
+  if (path.size() >= 2) {
+    arc.assign(path.size(), 0.0);
+    for (size_t i = 1; i < path.size(); ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+    const VecX& vmax = robot_->limits().velocity_max;
+    T_cold = std::max(T, arc.back() / (params_.speed_fraction * std::min(vmax[0], vmax[1])));
+  }
+  const int n = states_for(T_cold);
+  Trajectory cold = straight_line(q, goal_q_, t_s, T_cold, n, robot_->base_type(), Qc);
+  if (arc.size() >= 2 && arc.back() > 1e-6) {
     // Base along the guessed path at constant speed; yaw and joints as the straight line.
-    const int d = static_cast<int>(q.size());
-    std::vector<Vec2> xy(n);
     for (int k = 0; k < n; ++k) {
       const double s = arc.back() * k / (n - 1);
       size_t i = 1;
       while (i + 1 < arc.size() && arc[i] < s) ++i;
       const double u = arc[i] > arc[i - 1] ? (s - arc[i - 1]) / (arc[i] - arc[i - 1]) : 1.0;
-      xy[k] = path[i - 1] + std::clamp(u, 0.0, 1.0) * (path[i] - path[i - 1]);
+      cold.states[k].head<2>() = path[i - 1] + std::clamp(u, 0.0, 1.0) * (path[i] - path[i - 1]);
     }
-    xy.front() = q.head<2>();
-    xy.back() = goal_q_.head<2>();
-    for (int k = 0; k < n; ++k) {
-      init.states[k].head<2>() = xy[k];
-      const Vec2 w = (xy[std::min(k + 1, n - 1)] - xy[std::max(k - 1, 0)]) /
-                     (init.dt_s * (std::min(k + 1, n - 1) - std::max(k - 1, 0)));
-      const double th = init.states[k][2], c = std::cos(th), sn = std::sin(th);
-      init.states[k][d] = c * w.x() + sn * w.y();
-      init.states[k][d + 1] = -sn * w.x() + c * w.y();
-    }
-  } else {
-    return planner_.plan(r);
+    cold.states.front().head<2>() = q.head<2>();
+    cold.states.back().head<2>() = goal_q_.head<2>();
+    set_base_velocities_from_positions(&cold);
   }
-  init.states[0] << q, v;
-  init.states[n - 1].head(q.size()) = goal_q_;
-  return planner_.plan(r, &init);
+  cold.states[0] << q, v;
+  cold.states[n - 1].head(q.size()) = goal_q_;
+  add(request(T_cold, n), cold);
+  // 3. The cold path passing each moving obstacle on the left and on the right, nearest first.
+  if (!se2 || static_cast<int>(inits->size()) >= K) return;
+  const double footprint = footprint_radius_m(q);
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t j = 0; j < obstacles_.size(); ++j) {
+    double d = INFINITY;
+    for (int k = 0; k < n; ++k)
+      d = std::min(d, (cold.states[k].head<2>() - obstacles_[j].position_at(cold.time(k))).norm());
+    order.push_back({d, j});
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d, j] : order) {
+    (void)d;
+    const MovingObstacle& o = obstacles_[j];
+    for (int side : {+1, -1}) {
+      std::optional<Trajectory> bent = passing_initialisation(
+          cold, o, side, o.radius_m + footprint + params_.pass_margin_m, params_.pass_margin_m);
+      if (bent) add(request(T_cold, n), std::move(*bent));
+    }
+  }
+}
+
+double RecedingHorizonPlanner::charge_ms(const PlanResult& r) const {
+  if (params_.budget_clock == BudgetClock::kWall) return r.total_ms;
+  return r.solve.iterations * r.trajectory.size() * params_.model_ms_per_state_iteration;
+}
+
+int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& requests,
+                                             const std::vector<Trajectory>& inits,
+                                             std::vector<PlanResult>* results,
+                                             CycleResult* out) const {
+  const int n = static_cast<int>(requests.size());
+  results->assign(n, PlanResult{});
+  Stopwatch sw;
+  const int threads = std::max(
+      1,
+      std::min(n, params_.candidate_threads > 0 ? params_.candidate_threads : rhap::num_threads()));
+  std::vector<std::exception_ptr> errors(n);
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int c = 0; c < n; ++c) {
+    try {
+      (*results)[c] = planner_.plan(requests[c], &inits[c]);
+    } catch (...) {
+      errors[c] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  out->plan_ms += sw.elapsed_ms();
+  out->solves += n;
+  int best = -1;
+  double charged = 0.0;
+  for (int c = 0; c < n; ++c) {
+    const PlanResult& r = (*results)[c];
+    charged += params_.budget_clock == BudgetClock::kModel ? charge_ms(r) : 0.0;
+    if (r.collision_free() && (best < 0 || r.solve.final_cost < (*results)[best].solve.final_cost))
+      best = c;
+  }
+  out->charged_ms += params_.budget_clock == BudgetClock::kModel ? charged : sw.elapsed_ms();
+  return best;
+}
+
+void RecedingHorizonPlanner::adopt(const Trajectory& t) {
+  trajectory_ = t;
+  has_trajectory_ = true;
+  plan_costs_.resize(trajectory_.size());
+  for (int k = 0; k < trajectory_.size(); ++k)
+    plan_costs_[k] = state_obstacle_cost(trajectory_.time(k), trajectory_.q(k));
 }
 
 CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX& v) {
@@ -211,15 +315,17 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
   CycleResult out;
   if (goal_reached(q)) {
     has_trajectory_ = false;
+    evading_ = false;
     out.action = CycleAction::kGoalReached;
     out.message = "at the goal";
     return out;
   }
-  // Keep test.
+  // Keep test (an evasion is never kept without trying the goal first).
   bool current_ok = false;
+  double clearance = 0.0;
   if (has_trajectory_) {
-    double clearance = 0.0;
-    const bool free = collision_free_from(trajectory_, t_s, &clearance);
+    const bool free =
+        collision_free_from(trajectory_, t_s, &clearance, evading_ ? hold_until_s_ : -INFINITY);
     out.e_now = remaining_obstacle_cost(trajectory_, t_s);
     out.e_plan = 0.0;
     for (int k = 0; k < trajectory_.size(); ++k)
@@ -228,49 +334,108 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     const bool cost_ok =
         out.e_now <= out.e_plan + tol && (out.e_now > 0.5 * out.e_plan || out.e_plan <= tol);
     current_ok = free;
-    if (free && cost_ok) {
+    if (free && cost_ok && !evading_) {
       out.action = CycleAction::kKept;
       out.message = "kept (e_now " + format_number(out.e_now) + ", e_plan " +
                     format_number(out.e_plan) + ", clearance " + format_number(clearance) + " m)";
       return out;
     }
   }
-  // Re-plan: warm-started, or from a straight line after repeated failures.
+  // Re-plan to the goal from the candidates; after repeated failures without the warm start.
   const bool restart = failed_attempts_ > params_.max_failed_attempts || !has_trajectory_;
-  Stopwatch sw;
-  PlanResult plan = solve(t_s, q, v, !restart);
-  out.solves = 1;
-  out.plan_ms = sw.elapsed_ms();
-  out.budget_missed = out.plan_ms > params_.cycle_budget_ms;
-  const bool adopted = plan.collision_free() && !out.budget_missed;
-  out.last_plan = plan;
-  if (adopted) {
-    trajectory_ = plan.trajectory;
-    has_trajectory_ = true;
-    plan_costs_.resize(trajectory_.size());
-    for (int k = 0; k < trajectory_.size(); ++k)
-      plan_costs_[k] = state_obstacle_cost(trajectory_.time(k), trajectory_.q(k));
+  std::vector<PlanRequest> requests;
+  std::vector<Trajectory> inits;
+  goal_candidates(t_s, q, v, !restart && !evading_, &requests, &inits);
+  std::vector<PlanResult> results;
+  const int best = solve_candidates(requests, inits, &results, &out);
+  out.budget_missed = out.charged_ms > params_.cycle_budget_ms;
+  if (!results.empty()) out.last_plan = results[best >= 0 ? best : results.size() - 1];
+  if (best >= 0 && !out.budget_missed) {
+    const bool was_evading = evading_;
+    adopt(results[best].trajectory);
+    evading_ = false;
+    out.chosen_candidate = best;
     failed_attempts_ = 0;
-    if (restart && replans_ + recoveries_ > 0) {
+    if ((restart || was_evading) && replans_ + recoveries_ > 0) {
       ++recoveries_;
       out.action = CycleAction::kRecovered;
     } else {
       ++replans_;
       out.action = CycleAction::kReplanned;
     }
-    out.message = plan.message;
+    out.message = results[best].message;
     return out;
   }
   ++failed_attempts_;
-  out.message = out.budget_missed ? "re-plan took " + format_number(out.plan_ms) +
+  out.message = out.budget_missed ? "re-plan charged " + format_number(out.charged_ms) +
                                         " ms, over the budget; discarded"
-                                  : "re-plan failed: " + plan.message;
+                : results.empty() ? "re-plan failed: no candidate"
+                                  : "re-plan failed: " + out.last_plan.message;
   if (current_ok) {
     out.action = CycleAction::kKeptAfterFailedReplan;
+    out.evading = evading_;
     return out;
   }
+  // Evade when standing still is unsafe: plan to the best-ranked safe waypoint.
+  const EvasionParams& E = params_.evasion;
+  if (E.enabled && robot_->base_type() == robot::BaseType::kPlanarSE2 &&
+      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s) <
+          E.threat_clearance_m) {
+    const VecX& vmax = robot_->limits().velocity_max;
+    const double speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
+    const std::vector<EvasionTarget> targets =
+        rank_evasion_targets(*robot_, *field_, t_s, q, speed, params_.evasion);
+    const MatX Qc = params_.planner.qc * MatX::Identity(q.size(), q.size());
+    requests.clear();
+    inits.clear();
+    for (const EvasionTarget& w : targets) {
+      if (static_cast<int>(requests.size()) >= params_.evasion.max_tries) break;
+      if (w.clearance_m < 0.0) break;  // ranked: the rest are no better
+      PlanRequest r;
+      r.start_q = q;
+      r.start_v = v;
+      r.goal_q = w.q;
+      r.total_time_s = std::max(params_.min_time_s, w.arrive_s);
+      r.num_states =
+          std::clamp(static_cast<int>(std::ceil(r.total_time_s / params_.support_dt_s - 1e-9)) + 1,
+                     params_.min_states, params_.max_states);
+      r.t0_s = t_s;
+      Trajectory init =
+          straight_line(q, w.q, t_s, r.total_time_s, r.num_states, robot_->base_type(), Qc);
+      init.states[0] << q, v;
+      requests.push_back(r);
+      inits.push_back(std::move(init));
+    }
+    CycleResult ev;
+    solve_candidates(requests, inits, &results, &ev);
+    out.plan_ms += ev.plan_ms;
+    out.solves += ev.solves;
+    out.charged_ms += ev.charged_ms;
+    // The first (best-ranked) waypoint whose plan is free and stays free while held there.
+    for (size_t c = 0; c < results.size(); ++c) {
+      const PlanResult& r = results[c];
+      if (!r.collision_free()) continue;
+      const double hold_until = r.trajectory.time(r.trajectory.size() - 1) + params_.evasion.hold_s;
+      double c_hold = 0.0;
+      if (!collision_free_from(r.trajectory, t_s, &c_hold, hold_until)) continue;
+      if (!evading_) ++evasions_;
+      adopt(r.trajectory);
+      evading_ = true;
+      hold_until_s_ = hold_until;
+      out.action = CycleAction::kEvaded;
+      out.evading = true;
+      out.last_plan = r;
+      out.message = "no plan to the goal (" + out.message + "); evading to (" +
+                    format_number(requests[c].goal_q[0]) + ", " +
+                    format_number(requests[c].goal_q[1]) + "), clearance " + format_number(c_hold) +
+                    " m";
+      return out;
+    }
+  }
   has_trajectory_ = false;
+  evading_ = false;
   out.action = CycleAction::kStopped;
+  out.message += "; holding still";
   return out;
 }
 

@@ -5,24 +5,38 @@
 //   2. keep the current trajectory while it is collision-free from t on (dense check) and its
 //      remaining obstacle cost e_now stays in (½·e_plan, e_plan] (+ a small absolute tolerance),
 //      e_plan being the same states' cost when it was optimised;
-//   3. otherwise re-optimise from x(t), warm-started by the previous solution shifted in time,
-//      with the time to goal re-estimated; a result that is not collision-free counts as a failed
-//      attempt, and after more than max_failed_attempts in a row the next attempt starts from a
-//      straight line (a recovery), or from a base path guess when one is given (an extension:
-//      the release restarts from a straight line only);
-//   4. with no collision-free trajectory to follow, stop: hold the current configuration.
+//   3. otherwise re-optimise from x(t) from `candidates` initialisations (candidates.h): the
+//      previous solution shifted in time, the straight line (or a base path guess when one is
+//      given), and that path bent to pass each moving obstacle on its left and on its right; the
+//      cheapest collision-free result is adopted (ties: the earlier candidate). A re-plan with no
+//      collision-free result counts as a failed attempt, and after more than max_failed_attempts
+//      in a row the shifted previous solution is left out (a recovery). candidates = 1 is the
+//      release's policy (warm start; straight-line restart);
+//   4. with no collision-free plan to the goal and none to keep, evade (evasion.h): plan to the
+//      best-ranked nearby waypoint that stays free over the horizon, follow it while it stays
+//      free, and try the goal again at every tick;
+//   5. with nothing collision-free at all, stop: hold the current configuration (reported).
 // The trajectory it hands out has always passed the dense collision check at the time it was
-// adopted or kept; a re-plan slower than cycle_budget_ms is discarded (keep the last checked one,
-// or stop).
+// adopted or kept; a re-plan over cycle_budget_ms is discarded (keep the last checked one, or
+// evade, or stop). The budget is measured on the wall clock, or charged by a fixed cost model
+// (BudgetClock::kModel) so that simulated runs do not depend on the machine's load.
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "rhap/distance/field.h"
+#include "rhap/planning/candidates.h"
+#include "rhap/planning/evasion.h"
 #include "rhap/planning/planner.h"
 
 namespace rhap::planning {
+
+// How a re-plan's time is counted against cycle_budget_ms.
+enum class BudgetClock {
+  kWall,   // measured wall-clock time of the cycle's solves (a real robot)
+  kModel,  // Σ over solves of LM iterations × support states × model_ms_per_state_iteration
+};
 
 struct RecedingHorizonParams {
   PlannerParams planner = PlannerParams::rhap_hsr();  // each solve
@@ -38,6 +52,15 @@ struct RecedingHorizonParams {
   double goal_yaw_tol_rad = 0.1;
   double goal_joint_tol = 0.02;
   double cycle_budget_ms = 250.0;  // a re-plan slower than this is discarded
+  BudgetClock budget_clock = BudgetClock::kWall;
+  // kModel's cost of one LM iteration per support state (HSR: ≈ 8–9 µs measured, with margin).
+  double model_ms_per_state_iteration = 0.02;
+  int candidates = 4;         // initialisations optimised per re-plan (1: the release's policy)
+  int candidate_threads = 0;  // threads for them (0: the OpenMP setting, core/parallel.h)
+  // Left/right candidates pass an obstacle at r_obstacle + r_footprint + this (r_footprint: the
+  // robot's horizontal extent around its base at the current configuration).
+  double pass_margin_m = 0.25;
+  EvasionParams evasion;
   void validate() const;
 };
 
@@ -47,6 +70,7 @@ enum class CycleAction {
   kReplanned,              // a new collision-free trajectory (warm-started)
   kRecovered,              // a new collision-free trajectory from a straight-line restart
   kKeptAfterFailedReplan,  // re-planning failed but the current trajectory is still collision-free
+  kEvaded,                 // no plan to the goal: a new plan to a safe waypoint
   kStopped,                // no collision-free trajectory: hold the current configuration
 };
 const char* to_string(CycleAction a);
@@ -55,8 +79,11 @@ struct CycleResult {
   CycleAction action = CycleAction::kStopped;
   std::string message;
   double e_now = 0.0, e_plan = 0.0;  // the keep test's costs (when a trajectory existed)
-  double plan_ms = 0.0;              // time spent in this cycle's solves
+  double plan_ms = 0.0;              // wall-clock time spent in this cycle's solves
+  double charged_ms = 0.0;           // ... as counted against the budget (BudgetClock)
   int solves = 0;
+  int chosen_candidate = -1;  // index of the adopted goal-plan candidate (−1: none)
+  bool evading = false;       // the trajectory handed out leads to an evasion waypoint
   bool budget_missed = false;
   PlanResult last_plan;  // the last solve of this cycle (when solves > 0)
 };
@@ -83,6 +110,13 @@ class RecedingHorizonPlanner {
   // through a wall finds no way around it). Empty result = no guess (straight line).
   using BasePathGuess = std::function<std::vector<Vec2>(const Vec2& from_m)>;
   void set_base_path_guess(BasePathGuess guess) { base_guess_ = std::move(guess); }
+  // Optional: what moves in the field (e.g. the predicted people the composite holds), for the
+  // left/right candidates of the next re-plans. The field stays the only thing checked against.
+  void set_moving_obstacles(std::vector<MovingObstacle> obstacles) {
+    obstacles_ = std::move(obstacles);
+  }
+  bool evading() const { return evading_; }
+  int evasions() const { return evasions_; }
   const RecedingHorizonParams& params() const { return params_; }
   int replans() const { return replans_; }
   int recoveries() const { return recoveries_; }
@@ -92,9 +126,22 @@ class RecedingHorizonPlanner {
   double state_obstacle_cost(double t_s, const VecX& q) const;
   // Its sum over the support states with t ≥ t_s (the keep test's cost).
   double remaining_obstacle_cost(const Trajectory& t, double t_s) const;
-  // Dense collision check of t from t_s to its end.
-  bool collision_free_from(const Trajectory& t, double t_s, double* min_clearance_m) const;
-  PlanResult solve(double t_s, const VecX& q, const VecX& v, bool warm);
+  // Dense collision check of t from t_s to its end (and, for an evasion, of its end configuration
+  // held until hold_until_s).
+  bool collision_free_from(const Trajectory& t, double t_s, double* min_clearance_m,
+                           double hold_until_s = -INFINITY) const;
+  // The candidate initialisations of a re-plan to the goal (warm: include the shifted previous
+  // solution) and their requests.
+  void goal_candidates(double t_s, const VecX& q, const VecX& v, bool warm,
+                       std::vector<PlanRequest>* requests, std::vector<Trajectory>* inits) const;
+  // Optimises the candidates (in parallel); index of the cheapest collision-free one, or −1.
+  int solve_candidates(const std::vector<PlanRequest>& requests,
+                       const std::vector<Trajectory>& inits, std::vector<PlanResult>* results,
+                       CycleResult* out) const;
+  double charge_ms(const PlanResult& r) const;
+  // Horizontal extent of the robot around its base at q.
+  double footprint_radius_m(const VecX& q) const;
+  void adopt(const Trajectory& t);
 
   std::shared_ptr<const robot::RobotModel> robot_;
   std::shared_ptr<const distance::TimedField3> field_;
@@ -106,8 +153,11 @@ class RecedingHorizonPlanner {
   Trajectory trajectory_;
   std::vector<double> plan_costs_;  // obstacle cost of each support state when adopted
   BasePathGuess base_guess_;
+  std::vector<MovingObstacle> obstacles_;
   int failed_attempts_ = 0;
-  int replans_ = 0, recoveries_ = 0;
+  int replans_ = 0, recoveries_ = 0, evasions_ = 0;
+  bool evading_ = false;
+  double hold_until_s_ = -INFINITY;  // evasion: the waypoint must stay free until then
 };
 
 }  // namespace rhap::planning

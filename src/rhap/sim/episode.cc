@@ -33,6 +33,53 @@ VecX body_velocity(const VecX& q0, const VecX& q1, double dt) {
   return v;
 }
 
+// The people's unobstructed futures: a copy of the world stepped without the robot, sampled at
+// the composite's timesteps from now (present people only: nobody is known before appearing).
+distance::Predictions true_futures(const WalkerWorld& world, int steps, double dt_s,
+                                   std::vector<int>* ids) {
+  distance::Predictions out;
+  out.t0_s = world.time_s();
+  ids->clear();
+  std::vector<size_t> index;
+  for (size_t i = 0; i < world.walkers().size(); ++i)
+    if (world.walkers()[i].present()) {
+      index.push_back(i);
+      ids->push_back(world.walkers()[i].id);
+      out.people.push_back({{world.walkers()[i].position_m}});
+    }
+  if (index.empty()) return out;
+  WalkerWorld future = world;
+  for (int k = 1; k < steps; ++k) {
+    future.step(dt_s);
+    for (size_t j = 0; j < index.size(); ++j)
+      out.people[j].positions_m.push_back(future.walkers()[index[j]].position_m);
+  }
+  return out;
+}
+
+// Σ |Δ heading of motion| / path length over steps that moved (rad/m; 0 for no motion).
+double path_irregularity(const std::vector<Vec2>& path) {
+  double turn = 0.0, length = 0.0, last_heading = NAN;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Vec2 d = path[k] - path[k - 1];
+    if (d.norm() < 1e-4) continue;
+    const double heading = std::atan2(d.y(), d.x());
+    if (std::isfinite(last_heading)) turn += std::abs(gp::se2::wrap_angle(heading - last_heading));
+    last_heading = heading;
+    length += d.norm();
+  }
+  return length > 0.0 ? turn / length : 0.0;
+}
+
+// Mean ‖(p_{k+1} − 3p_k + 3p_{k−1} − p_{k−2}) / dt³‖ (m/s³).
+double mean_jerk(const std::vector<Vec2>& path, double dt_s) {
+  if (path.size() < 4) return 0.0;
+  double sum = 0.0;
+  for (size_t k = 2; k + 1 < path.size(); ++k)
+    sum += (path[k + 1] - 3.0 * path[k] + 3.0 * path[k - 1] - path[k - 2]).norm();
+  return sum / (static_cast<double>(path.size() - 3) * dt_s * dt_s * dt_s);
+}
+
 }  // namespace
 
 const char* to_string(Sensing s) { return s == Sensing::kRgbd ? "rgbd" : "oracle"; }
@@ -87,7 +134,10 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   std::unique_ptr<WalkerWorld> walkers;
   if (!specs.empty()) {
     try {
-      walkers = std::make_unique<WalkerWorld>(floor_sdf, walker_goals, WalkerParams{}, seed);
+      WalkerParams wp;
+      wp.robot_response = ep.people;
+      wp.yield_distance_m = ep.yield_distance_m;
+      walkers = std::make_unique<WalkerWorld>(floor_sdf, walker_goals, wp, seed);
       for (size_t i = 0; i < specs.size(); ++i) walkers->add(specs[i]);
     } catch (const Error& e) {
       throw Error(sc.file + ": people: " + e.what());
@@ -115,6 +165,11 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   // A goal behind the person (more than 90° off their heading) is not where they are going; it
   // happens when they stop at one goal and the only other lies behind them.
   pp.predictor.max_goal_bearing_rad = M_PI / 2;
+  // Simulated runs charge re-plans by a fixed cost model: the same seed gives the same run on an
+  // idle and on a loaded machine.
+  pp.planner.budget_clock = planning::BudgetClock::kModel;
+  pp.planner.candidates = ep.candidates;
+  pp.composite.radius_growth_mps = ep.radius_growth_mps;
   pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
   try {
     pipe.set_goal(sc.goal_q);
@@ -180,8 +235,13 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   double next_check = 0.0, next_record = 0.0;
   // True (id, position) of the present people per step, for the perception latency.
   std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history;
-  std::vector<double> cycle_ms, plan_ms;
-  bool in_contact = false;
+  std::vector<double> cycle_ms, plan_ms, charged_ms;
+  std::vector<int> future_ids;
+  bool in_contact = false, evading = false;
+  std::vector<Vec2> base_path = {q.head<2>()};  // the base position at every control step
+  int person_steps = 0, zone_steps[3] = {0, 0, 0};
+  double person_distance_sum = 0.0;
+  Vec2 robot_velocity = Vec2::Zero();  // base, world frame
   std::string last_action = "none", last_message;
   pipeline::CycleReport last;
   EpisodeMetrics& m = result.metrics;
@@ -189,12 +249,13 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   for (int step = 0; step <= steps; ++step) {
     const double t = step * ep.control_dt_s;
     // People and what perception reports about them.
-    std::vector<Vec2> people;
+    std::vector<Vec2> people, people_v;
     std::vector<std::pair<int, Vec2>> seen_now;
     if (walkers) {
       for (const WalkerState& w : walkers->walkers())
         if (w.present()) {
           people.push_back(w.position_m);
+          people_v.push_back(w.velocity_mps);
           seen_now.push_back({w.id, w.position_m});
         }
     }
@@ -257,7 +318,15 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     // The pipeline at the check rate.
     if (t >= next_check - 1e-9 && !m.goal_reached) {
       next_check += check_period;
+      if (mode == pipeline::PredictionMode::kTrueFuture && walkers) {
+        distance::Predictions futures =
+            true_futures(*walkers, pp.composite.num_steps, pp.composite.dt_s, &future_ids);
+        pipe.set_true_futures(std::move(futures), future_ids);
+      }
       last = pipe.cycle(t, q, v);
+      if (last.plan.solves > 0) charged_ms.push_back(last.plan.charged_ms);
+      if (last.plan.action == planning::CycleAction::kEvaded && !evading) ++m.evasions;
+      evading = last.plan.evading;
       ++m.cycles;
       cycle_ms.push_back(last.total_ms);
       if (last.plan.solves > 0) plan_ms.push_back(last.total_ms);
@@ -274,21 +343,34 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     // Metrics at this instant.
     robot->sphere_centres(q, &centres);
     bool contact = false;
+    double nearest_person = INFINITY;
+    bool person_counted = false;
     for (size_t s = 0; s < centres.size(); ++s) {
       const double r = robot->spheres()[s].radius_m;
       const double d_static = static_field->distance(centres[s]) - r;
       m.min_obstacle_clearance_m = std::min(m.min_obstacle_clearance_m, d_static);
       bool hit = d_static < 0.0;
       if (hit && !in_contact) ++m.obstacle_collisions;
-      for (const Vec2& p : people) {
+      for (size_t j = 0; j < people.size(); ++j) {
+        const Vec2& p = people[j];
         const double d =
             distance::cylinder_distance(VerticalCylinder{p, pp.composite.person.radius_m,
                                                          pp.composite.person.height_m, 0.0},
                                         centres[s]) -
             r;
         m.min_person_clearance_m = std::min(m.min_person_clearance_m, d);
+        nearest_person = std::min(nearest_person, d);
         if (d < 0.0) {
-          if (!in_contact) ++m.person_collisions;
+          if (!in_contact && !person_counted) {
+            person_counted = true;
+            ++m.person_collisions;
+            // Who closed in: the robot's and the person's speeds along the line between them.
+            const Vec2 n = (p - centres[s].head<2>()).normalized();
+            if (robot_velocity.dot(n) > -people_v[j].dot(n))
+              ++m.robot_into_person;
+            else
+              ++m.person_into_robot;
+          }
           hit = true;
         }
       }
@@ -296,6 +378,16 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
     if (contact && !in_contact) ++m.collisions;
     in_contact = contact;
+    if (std::isfinite(nearest_person)) {
+      ++person_steps;
+      person_distance_sum += nearest_person;
+      if (nearest_person < 0.45)
+        ++zone_steps[0];
+      else if (nearest_person < 1.2)
+        ++zone_steps[1];
+      else if (nearest_person < 3.6)
+        ++zone_steps[2];
+    }
 
     if (ep.record && t >= next_record - 1e-9) {
       next_record += ep.record_period_s;
@@ -319,6 +411,10 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         }
       }
       f.collision = contact;
+      if (walkers)
+        for (const WalkerState& w : walkers->walkers())
+          if (w.present()) f.yielding.push_back(w.yielding ? 1 : 0);
+      f.evading = evading;
       f.action = last_action;
       f.message = last_message;
       result.frames.push_back(std::move(f));
@@ -349,13 +445,13 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         q_next[j] = std::clamp(q_next[j], lim.lower[j], lim.upper[j]);
     }
     m.path_length_m += (q_next.head<2>() - q.head<2>()).norm();
+    robot_velocity = (q_next.head<2>() - q.head<2>()) / dt;
+    base_path.push_back(q_next.head<2>());
     v = body_velocity(q, q_next, dt);
     q = q_next;
     if (walkers) {
       std::vector<Disc> footprint;
-      if (!ep.people_give_way) {
-        // nothing: the walkers do not see the robot
-      } else if (ep.people_see_whole_robot) {
+      if (ep.people_see_whole_robot) {
         robot->sphere_centres(q, &centres);
         for (size_t s = 0; s < centres.size(); ++s)
           footprint.push_back(Disc{centres[s].head<2>(), robot->spheres()[s].radius_m});
@@ -365,6 +461,17 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       walkers->step(dt, footprint);
     }
   }
+  // Social-navigation metrics over the run.
+  const int run_steps = static_cast<int>(base_path.size());
+  if (person_steps > 0) m.mean_person_distance_m = person_distance_sum / person_steps;
+  m.intimate_share = static_cast<double>(zone_steps[0]) / run_steps;
+  m.personal_share = static_cast<double>(zone_steps[1]) / run_steps;
+  m.social_share = static_cast<double>(zone_steps[2]) / run_steps;
+  m.path_irregularity_rad_per_m = path_irregularity(base_path);
+  m.jerk_mean_mps3 = mean_jerk(base_path, ep.control_dt_s);
+  if (walkers)
+    for (const WalkerState& w : walkers->walkers()) m.forced_yields += w.forced_yields;
+  if (!charged_ms.empty()) m.charged_median_ms = median(charged_ms);
   m.replans = pipe.planner().replans();
   m.recoveries = pipe.planner().recoveries();
   if (!cycle_ms.empty()) {

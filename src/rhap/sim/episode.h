@@ -12,6 +12,7 @@
 #include "rhap/io/scenario.h"
 #include "rhap/perception/camera.h"
 #include "rhap/pipeline/predictive_planner.h"
+#include "rhap/sim/walkers.h"
 
 namespace rhap::sim {
 
@@ -37,29 +38,49 @@ struct EpisodeParams {
   // people-free depth of every segmented frame; the planner and the predictor use it (metrics
   // and walkers keep the true scene).
   bool map_from_camera = true;
-  double control_dt_s = 0.05;          // robot control and world step
-  double perception_noise_m = 0.03;    // σ per axis of reported positions
-  double perception_latency_s = 0.1;   // a report at t shows the person at t − latency
-  double perception_dropout = 0.05;    // probability that a report is missing
-  double base_check_hz = 10.0;         // check rate for base goals (release: 10 Hz)
-  double whole_body_check_hz = 5.0;    // ... for arm and whole-body goals (release: 5 Hz)
-  bool people_give_way = true;         // false: people walk as if the robot were not there
+  double control_dt_s = 0.05;         // robot control and world step
+  double perception_noise_m = 0.03;   // σ per axis of reported positions
+  double perception_latency_s = 0.1;  // a report at t shows the person at t − latency
+  double perception_dropout = 0.05;   // probability that a report is missing
+  double base_check_hz = 10.0;        // check rate for base goals (release: 10 Hz)
+  double whole_body_check_hz = 5.0;   // ... for arm and whole-body goals (release: 5 Hz)
+  // How people respond to the robot (walkers.h): the paper's participants walk their route and
+  // only brake for a robot in their way (kYieldLate); kGiveWay: they also step around it;
+  // kIgnore: they do not see it.
+  RobotResponse people = RobotResponse::kYieldLate;
+  double yield_distance_m = 0.5;  // kYieldLate: braking starts this close (surfaces)
+  int candidates = 4;             // re-plan initialisations (receding_horizon.h)
+  // The composite's person-radius growth with prediction time (distance/predicted_people.h).
+  double radius_growth_mps = 0.0;
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay
   double record_period_s = 0.2;
 };
 
+// Social-navigation metrics (as SocNavBench / Arena-Rosnav report them). The distance to a person
+// is the clearance between the robot's body spheres and the person cylinder; the proxemic zones
+// (Hall) are intimate < 0.45 m, personal 0.45–1.2 m, social 1.2–3.6 m, as shares of the run's
+// control steps.
 struct EpisodeMetrics {
   int collisions = 0;  // contact onsets: robot sphere inside a person or an obstacle
   int person_collisions = 0;
+  int robot_into_person = 0;  // ... of those, the robot closing faster than the person
+  int person_into_robot = 0;  // ... the person closing faster (or the robot standing)
   int obstacle_collisions = 0;
+  int forced_yields = 0;  // a walker braked for the robot in its way (onsets, walkers.h)
+  double mean_person_distance_m = NAN;  // mean over steps with people present of the clearance
+  double intimate_share = 0.0, personal_share = 0.0, social_share = 0.0;
+  double path_irregularity_rad_per_m = 0.0;    // Σ |change of the base's heading of motion| / path
+  double jerk_mean_mps3 = 0.0;                 // mean ‖d³p/dt³‖ of the base position
+  int evasions = 0;                            // times the robot turned to an evasion waypoint
   double min_person_clearance_m = INFINITY;    // min over time of (sphere–cylinder distance)
   double min_obstacle_clearance_m = INFINITY;  // min over time of (static SDF − sphere radius)
   bool goal_reached = false;
   double time_to_goal_s = NAN;
   double path_length_m = 0.0;  // base path
   int replans = 0, recoveries = 0, stops = 0, cycles = 0, budget_misses = 0;
+  double charged_median_ms = 0.0;  // re-planning cycles: the budget clock's charge (median)
   double cycle_median_ms = 0.0, cycle_p99_ms = 0.0;  // whole pipeline cycle
   double plan_median_ms = 0.0;                       // re-planning cycles only
   // kRgbd sensing: frames, how often a visible person was reported, median perception time.
@@ -84,8 +105,10 @@ struct Frame {
   std::vector<Vec2> chosen_goals;              // rhap: the MAP goal per tracked person (NaN: none)
   std::vector<Vec2> plan;                      // the planned base path (every 0.25 s)
   bool collision = false;
-  std::string action;   // the pipeline's last cycle action
-  std::string message;  // ... and what it said
+  std::vector<int> yielding;  // per present person: 1 while braking for the robot
+  bool evading = false;       // the robot follows an evasion plan
+  std::string action;         // the pipeline's last cycle action
+  std::string message;        // ... and what it said
 };
 
 struct EpisodeResult {

@@ -7,6 +7,25 @@
 
 namespace rhap::sim {
 
+const char* to_string(RobotResponse r) {
+  switch (r) {
+    case RobotResponse::kGiveWay:
+      return "give-way";
+    case RobotResponse::kYieldLate:
+      return "yield-late";
+    case RobotResponse::kIgnore:
+      return "ignore";
+  }
+  return "unknown";
+}
+
+RobotResponse parse_robot_response(const std::string& name) {
+  if (name == "give-way") return RobotResponse::kGiveWay;
+  if (name == "yield-late") return RobotResponse::kYieldLate;
+  if (name == "ignore") return RobotResponse::kIgnore;
+  throw Error("people '" + name + "' is unknown; allowed: give-way, yield-late, ignore");
+}
+
 void WalkerParams::validate() const {
   const std::string where = "WalkerParams";
   const auto positive = [&](double v, const char* what) {
@@ -35,6 +54,10 @@ void WalkerParams::validate() const {
   non_negative(robot_sidestep_mps2, "robot_sidestep_mps2");
   positive(robot_range_m, "robot_range_m");
   non_negative(robot_react_distance_m, "robot_react_distance_m");
+  non_negative(yield_stop_distance_m, "yield_stop_distance_m");
+  check(std::isfinite(yield_distance_m) && yield_distance_m > yield_stop_distance_m, where,
+        "yield_distance_m must be > yield_stop_distance_m");
+  non_negative(yield_reset_s, "yield_reset_s");
   check(std::isfinite(max_speed_factor) && max_speed_factor >= 1.0, where,
         "max_speed_factor must be >= 1");
   positive(max_substep_s, "max_substep_s");
@@ -52,7 +75,7 @@ WalkerWorld::WalkerWorld(grid::Grid<float, 2> sdf_m, std::vector<Vec2> goals_m, 
   for (size_t k = 0; k < goals_.size(); ++k) {
     try {
       nav_.push_back(
-          std::make_unique<NavigationField>(field_.values(), goals_[k], params_.navigation));
+          std::make_shared<NavigationField>(field_.values(), goals_[k], params_.navigation));
     } catch (const Error& e) {
       throw Error("WalkerWorld: goal " + std::to_string(k) + ": " + e.what());
     }
@@ -110,6 +133,83 @@ void WalkerWorld::start_trip(size_t i) {
   s.phase = WalkerState::Phase::kWalking;
 }
 
+namespace {
+
+// The walker's heading for braking: its desired direction, else its velocity's.
+Vec2 heading_of(const Vec2& v_des, const Vec2& v) {
+  if (v_des.norm() > 1e-6) return v_des.normalized();
+  if (v.norm() > 1e-6) return v.normalized();
+  return Vec2::Zero();
+}
+
+}  // namespace
+
+Vec2 WalkerWorld::yield_heading(const WalkerState& s) const {
+  Vec2 v_des = Vec2::Zero();
+  if (s.phase == WalkerState::Phase::kWalking) v_des = nav_[s.goal]->direction(s.position_m);
+  return heading_of(v_des, s.velocity_mps);
+}
+
+double WalkerWorld::yield_cap(const WalkerState& s, const Vec2& v_des,
+                              const std::vector<Disc>& robot) const {
+  const WalkerParams& P = params_;
+  const Vec2 ahead = heading_of(v_des, s.velocity_mps);
+  if (ahead.isZero()) return INFINITY;
+  const Vec2 left(-ahead.y(), ahead.x());
+  double nearest = INFINITY;  // surface-to-surface distance of the nearest part in the corridor
+  for (const Disc& r : robot) {
+    const Vec2 diff = r.centre_m - s.position_m;
+    if (diff.dot(ahead) <= 0.0) continue;                               // behind
+    if (std::abs(diff.dot(left)) >= P.radius_m + r.radius_m) continue;  // beside the corridor
+    nearest = std::min(nearest, diff.norm() - r.radius_m - P.radius_m);
+  }
+  if (nearest >= P.yield_distance_m) return INFINITY;
+  const double f = std::clamp(
+      (nearest - P.yield_stop_distance_m) / (P.yield_distance_m - P.yield_stop_distance_m), 0.0,
+      1.0);
+  return f * std::max(s.preferred_speed_mps, P.speed_min_mps);
+}
+
+Vec2 WalkerWorld::give_way(WalkerState& s, const Vec2& v_des,
+                           const std::vector<Disc>& robot) const {
+  const WalkerParams& P = params_;
+  Vec2 a = Vec2::Zero();
+  // The robot, only at close range: pushed away from its nearest part, and, when it is ahead,
+  // sideways around it (to the side the walker is already on; the right when head-on).
+  double nearest = INFINITY;
+  Vec2 away = Vec2::Zero();
+  for (const Disc& r : robot) {
+    const Vec2 diff = s.position_m - r.centre_m;
+    const double d = diff.norm() - r.radius_m;  // to the disc's edge
+    if (d > P.robot_react_distance_m || diff.norm() < 1e-9) continue;
+    const double w = std::exp((P.radius_m - d) / P.robot_range_m);
+    a += P.robot_repulsion_mps2 * w * diff / diff.norm();
+    if (d < nearest) {
+      nearest = d;
+      away = diff / diff.norm();
+    }
+  }
+  if (!std::isfinite(nearest)) {
+    s.pass_side = 0;  // out of range: the next encounter chooses again
+  } else if (v_des.norm() > 1e-6) {
+    const Vec2 ahead = v_des.normalized();
+    const Vec2 right(ahead.y(), -ahead.x());
+    if (s.pass_side == 0) {
+      // Chosen once per encounter, from the robot's centroid: the side the walker is already
+      // on, the right when nearly head-on (no flipping between spheres).
+      Vec2 c = Vec2::Zero();
+      for (const Disc& r : robot) c += r.centre_m;
+      c /= static_cast<double>(robot.size());
+      s.pass_side = (s.position_m - c).dot(right) < -0.1 ? -1 : 1;
+    }
+    if (away.dot(ahead) < 0.0) {  // the robot is in front
+      const double w = std::exp((P.radius_m - nearest) / P.robot_range_m);
+      a += P.robot_sidestep_mps2 * w * (-away.dot(ahead)) * s.pass_side * right;
+    }
+  }
+  return a;
+}
+
 void WalkerWorld::step(double dt_s, const std::vector<Disc>& robot) {
   check(std::isfinite(dt_s) && dt_s > 0, "WalkerWorld::step", "dt_s must be > 0");
   const int n = std::max(1, static_cast<int>(std::ceil(dt_s / params_.max_substep_s - 1e-9)));
@@ -119,6 +219,8 @@ void WalkerWorld::step(double dt_s, const std::vector<Disc>& robot) {
 void WalkerWorld::substep(double h, const std::vector<Disc>& robot) {
   const WalkerParams& P = params_;
   std::vector<Vec2> accel(states_.size(), Vec2::Zero());
+  std::vector<double> speed_cap(states_.size(), INFINITY);  // forward speed cap (kYieldLate)
+  std::vector<double> desired(states_.size(), 0.0);         // ‖v_des‖
   for (size_t i = 0; i < states_.size(); ++i) {
     WalkerState& s = states_[i];
     if (s.phase == WalkerState::Phase::kWaiting && time_s_ >= specs_[i].start_delay_s)
@@ -144,40 +246,10 @@ void WalkerWorld::substep(double h, const std::vector<Disc>& robot) {
     const double d_o = field_.distance(s.position_m, &grad);
     if (std::isfinite(d_o) && d_o < P.radius_m + 5 * P.obstacle_range_m)
       a += P.obstacle_repulsion_mps2 * std::exp((P.radius_m - d_o) / P.obstacle_range_m) * grad;
-    // The robot, only at close range: pushed away from its nearest part, and, when it is ahead,
-    // sideways around it (to the side the walker is already on; the right when head-on).
-    double nearest = INFINITY;
-    Vec2 away = Vec2::Zero();
-    for (const Disc& r : robot) {
-      const Vec2 diff = s.position_m - r.centre_m;
-      const double d = diff.norm() - r.radius_m;  // to the disc's edge
-      if (d > P.robot_react_distance_m || diff.norm() < 1e-9) continue;
-      const double w = std::exp((P.radius_m - d) / P.robot_range_m);
-      a += P.robot_repulsion_mps2 * w * diff / diff.norm();
-      if (d < nearest) {
-        nearest = d;
-        away = diff / diff.norm();
-      }
-    }
-    if (!std::isfinite(nearest)) {
-      s.pass_side = 0;  // out of range: the next encounter chooses again
-    } else if (v_des.norm() > 1e-6) {
-      const Vec2 ahead = v_des.normalized();
-      const Vec2 right(ahead.y(), -ahead.x());
-      if (s.pass_side == 0) {
-        // Chosen once per encounter, from the robot's centroid: the side the walker is already
-        // on, the right when nearly head-on (no flipping between spheres).
-        Vec2 c = Vec2::Zero();
-        for (const Disc& r : robot) c += r.centre_m;
-        c /= static_cast<double>(robot.size());
-        s.pass_side = (s.position_m - c).dot(right) < -0.1 ? -1 : 1;
-      }
-      if (away.dot(ahead) < 0.0) {  // the robot is in front
-        const double w = std::exp((P.radius_m - nearest) / P.robot_range_m);
-        a += P.robot_sidestep_mps2 * w * (-away.dot(ahead)) * s.pass_side * right;
-      }
-    }
+    if (P.robot_response == RobotResponse::kGiveWay) a += give_way(s, v_des, robot);
     accel[i] = a;
+    desired[i] = v_des.norm();
+    if (P.robot_response == RobotResponse::kYieldLate) speed_cap[i] = yield_cap(s, v_des, robot);
   }
   for (size_t i = 0; i < states_.size(); ++i) {
     WalkerState& s = states_[i];
@@ -186,6 +258,21 @@ void WalkerWorld::substep(double h, const std::vector<Disc>& robot) {
     const double cap = P.max_speed_factor * std::max(s.preferred_speed_mps, P.speed_min_mps);
     const double speed = s.velocity_mps.norm();
     if (speed > cap) s.velocity_mps *= cap / speed;
+    // kYieldLate: brake (the forward component) for a robot in the way; count each onset.
+    if (std::isfinite(speed_cap[i])) {
+      const Vec2 ahead = yield_heading(s);
+      const double forward = s.velocity_mps.dot(ahead);
+      if (forward > speed_cap[i]) s.velocity_mps -= (forward - speed_cap[i]) * ahead;
+    }
+    // A forced yield: the robot holds them below the speed they want.
+    if (speed_cap[i] < desired[i] - 1e-3) {
+      if (!s.yielding) ++s.forced_yields;
+      s.yielding = true;
+      s.clear_for_s = 0.0;
+    } else if (s.yielding) {
+      s.clear_for_s += h;
+      if (s.clear_for_s >= P.yield_reset_s) s.yielding = false;
+    }
     s.position_m += h * s.velocity_mps;
     // Arrived: within arrival_radius_m, or held up close to the goal (someone is standing there).
     bool arrived = false;

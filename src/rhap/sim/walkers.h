@@ -10,10 +10,17 @@
 // robot is avoided only within robot_react_distance_m (d_r: distance to the nearest robot disc's
 // edge, n_r away from it, ê the walking direction, ê⊥ its right, s = +1 unless the walker is
 // already left of the robot's centroid, chosen once per encounter): people give way at close range
-// and step around a robot in their way; they are not scripted to dodge.
+// and step around a robot in their way; they are not scripted to dodge. That is the kGiveWay
+// response; two others (RobotResponse):
+//   kYieldLate (the paper's participants): no push, no sidestep; a robot part in the walker's
+//     corridor ahead (|lateral offset| < r_i + r_disc, ahead along ê) with edge distance d_r <
+//     yield_distance_m caps the forward speed at s·clamp((d_r − d_stop)/(d_yield − d_stop), 0, 1):
+//     they brake, never step aside. Each onset of such a forced slow-down is a forced yield;
+//   kIgnore: the robot is not seen at all.
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "rhap/core/shapes.h"
@@ -22,7 +29,14 @@
 
 namespace rhap::sim {
 
+// How walkers respond to the robot (see the header comment).
+enum class RobotResponse { kGiveWay, kYieldLate, kIgnore };
+const char* to_string(RobotResponse r);
+// "give-way" | "yield-late" | "ignore" (rhap::Error otherwise).
+RobotResponse parse_robot_response(const std::string& name);
+
 struct WalkerParams {
+  RobotResponse robot_response = RobotResponse::kYieldLate;  // the paper's participants
   double speed_min_mps = 1.0;  // preferred speed s_pref ~ U[min, max], drawn per trip
   double speed_max_mps = 1.4;
   double relaxation_time_s = 0.5;    // τ
@@ -42,6 +56,13 @@ struct WalkerParams {
   // The robot is ignored farther than this from its edge: with the person radius 0.3 m, a person
   // reacts once about 0.8 m from the robot, the predictor's own ε_r (paper).
   double robot_react_distance_m = 0.5;
+  // kYieldLate: a robot part in the corridor ahead closer than this (edge to the person's surface,
+  // i.e. d_r − r_i) slows the walker, ...
+  double yield_distance_m = 0.5;
+  double yield_stop_distance_m = 0.05;  // ... to a stop at this surface distance
+  // A yield ends once no robot part has been in the corridor within yield_distance_m for this
+  // long; the next slow-down is a new forced yield.
+  double yield_reset_s = 1.0;
   double max_speed_factor = 1.3;  // ‖v‖ ≤ this·s_pref
   double max_substep_s = 0.05;    // Euler substep
   NavigationParams navigation;    // walkable clearance, lookahead
@@ -73,9 +94,15 @@ struct WalkerState {
   double stalled_s = 0.0;  // time walking at < 0.1 m/s (held up near a goal counts as arrival)
   int pass_side = 0;       // +1 / −1: passing the robot on the right / left (0: not near it)
   int goals_reached = 0;
+  bool yielding = false;     // kYieldLate: slowed by the robot now (or within yield_reset_s)
+  double clear_for_s = 0.0;  // time since the robot last slowed this walker
+  int forced_yields = 0;     // onsets of forced slow-downs
   bool present() const { return phase != Phase::kWaiting; }
 };
 
+// Copyable: a copy shares the navigation fields and carries on with the same random stream, so
+// stepping a copy without the robot gives the future the walkers follow when nothing obstructs
+// them.
 class WalkerWorld {
  public:
   // sdf_m: the floor's signed distance field (the walkers' map); goals must be walkable-reachable
@@ -99,11 +126,16 @@ class WalkerWorld {
  private:
   void start_trip(size_t i);
   void substep(double h, const std::vector<Disc>& robot);
+  // kGiveWay: the push away from the robot and the sidestep around it (updates pass_side).
+  Vec2 give_way(WalkerState& s, const Vec2& v_des, const std::vector<Disc>& robot) const;
+  // kYieldLate: the forward speed cap for a robot part in the corridor ahead (inf: none).
+  double yield_cap(const WalkerState& s, const Vec2& v_des, const std::vector<Disc>& robot) const;
+  Vec2 yield_heading(const WalkerState& s) const;
 
   WalkerParams params_;
   distance::GridDistanceField2 field_;
   std::vector<Vec2> goals_;
-  std::vector<std::unique_ptr<NavigationField>> nav_;
+  std::vector<std::shared_ptr<const NavigationField>> nav_;  // shared by copies of the world
   std::vector<WalkerSpec> specs_;
   std::vector<WalkerState> states_;
   std::vector<int> arrivals_;
