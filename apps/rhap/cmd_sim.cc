@@ -40,6 +40,8 @@ struct SimOptions {
   double yield_distance_m = 0.5;
   int candidates = 4;
   double radius_growth_mps = sim::EpisodeParams{}.radius_growth_mps;
+  double person_radius_m = sim::EpisodeParams{}.planning_person_radius_m;
+  bool no_robot_factor = false;
   std::string plot;
   std::string sensing = "oracle";  // rgbd: run oracle and rgbd sensing side by side
   std::string backend = "truth";
@@ -123,6 +125,10 @@ int run_sim(const SimOptions& o) {
   check(std::isfinite(o.yield_distance_m) && o.yield_distance_m > 0.05, "--yield-distance",
         "must be > 0.05 m (the stopping distance)");
   check(o.candidates >= 1, "--candidates", "must be >= 1");
+  check(std::isfinite(o.person_radius_m) && o.person_radius_m > 0, "--person-radius",
+        "must be > 0 m");
+  check(std::isfinite(o.radius_growth_mps) && o.radius_growth_mps >= 0, "--radius-growth",
+        "must be >= 0 m/s");
   std::vector<RunSummary> rows;
   std::vector<RgbdSummary> rgbd_rows;
   std::vector<sim::EpisodeResult> recorded;
@@ -159,6 +165,8 @@ int run_sim(const SimOptions& o) {
       ep.yield_distance_m = o.yield_distance_m;
       ep.candidates = o.candidates;
       ep.radius_growth_mps = o.radius_growth_mps;
+      ep.planning_person_radius_m = o.person_radius_m;
+      ep.predictor_robot_factor = !o.no_robot_factor;
       ep.sensing = task.sensing;
       ep.backend = o.backend;
       ep.detect_every = o.detect_every;
@@ -311,6 +319,11 @@ Command add_sim(CLI::App& root) {
   app->add_option("--radius-growth", o->radius_growth_mps,
                   "growth of the composited person radius per second of prediction time (m/s)")
       ->capture_default_str();
+  app->add_option("--person-radius", o->person_radius_m,
+                  "radius of the person cylinder the planner keeps out of (m; bodies are 0.3 m)")
+      ->capture_default_str();
+  app->add_flag("--no-robot-factor", o->no_robot_factor,
+                "rhap: predict people without the robot factor (they do not bend around the robot)");
   app->add_option("--plot", o->plot, "write a PNG of collisions and forced yields per method");
   app->add_option("--sensing", o->sensing,
                   "oracle (true positions + noise), or rgbd: rendered head-camera frames → "

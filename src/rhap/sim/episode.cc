@@ -169,7 +169,10 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   // idle and on a loaded machine.
   pp.planner.budget_clock = planning::BudgetClock::kModel;
   pp.planner.candidates = ep.candidates;
+  pp.planner.candidate_threads = ep.candidate_threads;
+  pp.composite.person.radius_m = ep.planning_person_radius_m;
   pp.composite.radius_growth_mps = ep.radius_growth_mps;
+  pp.predictor.use_robot = ep.predictor_robot_factor;
   pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
   try {
     pipe.set_goal(sc.goal_q);
@@ -235,6 +238,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   double next_check = 0.0, next_record = 0.0;
   // True (id, position) of the present people per step, for the perception latency.
   std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history;
+  const double walker_radius_m = WalkerParams{}.radius_m;  // the bodies, for the metrics
   std::vector<double> cycle_ms, plan_ms, charged_ms;
   std::vector<int> future_ids;
   bool in_contact = false, evading = false;
@@ -354,7 +358,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       for (size_t j = 0; j < people.size(); ++j) {
         const Vec2& p = people[j];
         const double d =
-            distance::cylinder_distance(VerticalCylinder{p, pp.composite.person.radius_m,
+            distance::cylinder_distance(VerticalCylinder{p, walker_radius_m,
                                                          pp.composite.person.height_m, 0.0},
                                         centres[s]) -
             r;
@@ -474,6 +478,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   if (!charged_ms.empty()) m.charged_median_ms = median(charged_ms);
   m.replans = pipe.planner().replans();
   m.recoveries = pipe.planner().recoveries();
+  result.cycle_ms = cycle_ms;
   if (!cycle_ms.empty()) {
     m.cycle_median_ms = median(cycle_ms);
     m.cycle_p99_ms = quantile(cycle_ms, 0.99);

@@ -50,8 +50,12 @@ struct EpisodeParams {
   RobotResponse people = RobotResponse::kYieldLate;
   double yield_distance_m = 0.5;  // kYieldLate: braking starts this close (surfaces)
   int candidates = 4;             // re-plan initialisations (receding_horizon.h)
-  // The composite's person-radius growth with prediction time (distance/predicted_people.h).
+  int candidate_threads = 0;           // ... optimised on this many threads (0: OpenMP setting)
+  // The person cylinder the planner keeps out of (distance/predicted_people.h): radius, and its
+  // growth with prediction time. Metrics and walkers use the walkers' own radius.
+  double planning_person_radius_m = 0.3;
   double radius_growth_mps = 0.0;
+  bool predictor_robot_factor = true;  // rhap: the predicted person keeps ε_r from the robot
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay
@@ -115,7 +119,8 @@ struct EpisodeResult {
   std::string scenario, method;
   uint64_t seed = 0;
   EpisodeMetrics metrics;
-  std::vector<Frame> frames;  // when recorded
+  std::vector<Frame> frames;     // when recorded
+  std::vector<double> cycle_ms;  // wall-clock time of every pipeline cycle (benchmarks)
 };
 
 // Throws rhap::Error naming the scenario file for a robot starting in collision, a person spawned
