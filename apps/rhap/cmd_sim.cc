@@ -41,7 +41,7 @@ struct SimOptions {
   int candidates = 4;
   double radius_growth_mps = sim::EpisodeParams{}.radius_growth_mps;
   double person_radius_m = sim::EpisodeParams{}.planning_person_radius_m;
-  bool no_robot_factor = false;
+  bool robot_factor = sim::EpisodeParams{}.predictor_robot_factor;
   std::string plot;
   std::string sensing = "oracle";  // rgbd: run oracle and rgbd sensing side by side
   std::string backend = "truth";
@@ -166,7 +166,7 @@ int run_sim(const SimOptions& o) {
       ep.candidates = o.candidates;
       ep.radius_growth_mps = o.radius_growth_mps;
       ep.planning_person_radius_m = o.person_radius_m;
-      ep.predictor_robot_factor = !o.no_robot_factor;
+      ep.predictor_robot_factor = o.robot_factor;
       ep.sensing = task.sensing;
       ep.backend = o.backend;
       ep.detect_every = o.detect_every;
@@ -322,8 +322,9 @@ Command add_sim(CLI::App& root) {
   app->add_option("--person-radius", o->person_radius_m,
                   "radius of the person cylinder the planner keeps out of (m; bodies are 0.3 m)")
       ->capture_default_str();
-  app->add_flag("--no-robot-factor", o->no_robot_factor,
-                "rhap: predict people without the robot factor (they do not bend around the robot)");
+  app->add_flag("--robot-factor", o->robot_factor,
+                "rhap: predict people with the paper's robot factor (they bend around the robot's "
+                "current position; off by default)");
   app->add_option("--plot", o->plot, "write a PNG of collisions and forced yields per method");
   app->add_option("--sensing", o->sensing,
                   "oracle (true positions + noise), or rgbd: rendered head-camera frames → "

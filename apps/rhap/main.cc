@@ -12,17 +12,12 @@ int main(int argc, char** argv) {
   // Nested commands (bench predict) come before their parent so the dispatch finds them first.
   const rhap::cli::Command bench = rhap::cli::add_bench(root);
   std::vector<rhap::cli::Command> commands = {
-      rhap::cli::add_bench_perceive(root),
-      rhap::cli::add_bench_predict(root),
-      rhap::cli::add_demo(root),
-      rhap::cli::add_edt(root),
-      rhap::cli::add_field(root),
-      rhap::cli::add_plan(root),
-      bench,
-      rhap::cli::add_predict(root),
-      rhap::cli::add_dataset(root),
-      rhap::cli::add_goals(root),
-      rhap::cli::add_sim(root),
+      rhap::cli::add_bench_cycle(root),   rhap::cli::add_bench_perceive(root),
+      rhap::cli::add_bench_predict(root), rhap::cli::add_demo(root),
+      rhap::cli::add_edt(root),           rhap::cli::add_field(root),
+      rhap::cli::add_plan(root),          bench,
+      rhap::cli::add_predict(root),       rhap::cli::add_dataset(root),
+      rhap::cli::add_goals(root),         rhap::cli::add_sim(root),
       rhap::cli::add_perceive(root),
   };
   try {

@@ -58,7 +58,6 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
     run["scenario"] = r.scenario;
     run["method"] = r.method;
     run["seed"] = r.seed;
-    const auto& m = r.metrics;
     // The table's names (sim_metrics.h), NaN as -1 for the page.
     run["metrics"] = run_metrics_json(r.metrics, true);
     for (auto& [k, v] : run["metrics"].items())
@@ -91,6 +90,7 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
       fj["collision"] = f.collision;
       fj["yielding"] = f.yielding;
       fj["evading"] = f.evading;
+      fj["candidate"] = f.candidate;
       fj["action"] = f.action;
       frames.push_back(std::move(fj));
     }

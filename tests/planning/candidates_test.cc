@@ -25,7 +25,7 @@ TEST(Candidates, PassingInitialisationsGoLeftAndRightOfTheObstacleAndKeepTheEnds
   o.dt_s = 0.5;
   for (int k = 0; k < 20; ++k) o.positions_m.push_back(Vec2(2.0 - 0.4 * k * 0.5, 0.0));
   for (int side : {+1, -1}) {
-    const auto bent = passing_initialisation(init, o, side, 0.8, 0.25);
+    const auto bent = passing_initialisation(init, o, side, 0.8, 0.25, 0.1);
     ASSERT_TRUE(bent.has_value());
     EXPECT_EQ(bent->states.front(), init.states.front());
     EXPECT_EQ(bent->states.back().head(8), init.states.back().head(8));
@@ -38,7 +38,7 @@ TEST(Candidates, PassingInitialisationsGoLeftAndRightOfTheObstacleAndKeepTheEnds
   // An obstacle that never comes near the path gives no candidate.
   MovingObstacle far = o;
   for (Vec2& p : far.positions_m) p.y() += 3.0;
-  EXPECT_FALSE(passing_initialisation(init, far, +1, 0.8, 0.25).has_value());
+  EXPECT_FALSE(passing_initialisation(init, far, +1, 0.8, 0.25, 0.1).has_value());
   EXPECT_EQ(o.position_at(-1.0), o.positions_m.front());
   EXPECT_EQ(o.position_at(100.0), o.positions_m.back());
   EXPECT_NEAR(o.position_at(0.25).x(), 2.0 - 0.1, 1e-12);

@@ -101,6 +101,44 @@ TEST(Episode, RhapReachesTheGoalWithoutCollisionInChangeOfPlaces) {
   EXPECT_DOUBLE_EQ(again.metrics.path_length_m, r.metrics.path_length_m);
 }
 
+// The people's true future is the bound of prediction: handed it, the robot gets out of the way
+// of the yield-late walker in change of places (no contact, no forced yield) and reaches its goal;
+// without prediction it stands in the walker's path and forces them to brake.
+TEST(Episode, TheTrueFutureGetsOutOfTheWayWhereNoPredictionForcesAYield) {
+  const io::Scenario s = io::read_scenario(kScenarios + "change_of_places.yaml");
+  EpisodeParams p;
+  ASSERT_EQ(p.people, RobotResponse::kYieldLate);
+  const EpisodeResult truth = run_episode(s, pipeline::PredictionMode::kTrueFuture, 0, p);
+  EXPECT_EQ(truth.method, "true-future");
+  EXPECT_TRUE(truth.metrics.goal_reached);
+  EXPECT_EQ(truth.metrics.collisions, 0);
+  EXPECT_EQ(truth.metrics.forced_yields, 0);
+  EXPECT_GT(truth.metrics.min_person_clearance_m, 0.05);
+  const EpisodeResult none = run_episode(s, pipeline::PredictionMode::kNone, 0, p);
+  EXPECT_GE(none.metrics.forced_yields, 1);
+  // The proxemic shares are shares of the run; the mean distance is over steps with a person.
+  for (const EpisodeResult* r : {&truth, &none}) {
+    const EpisodeMetrics& m = r->metrics;
+    EXPECT_LE(m.intimate_share + m.personal_share + m.social_share, 1.0 + 1e-12);
+    EXPECT_GT(m.mean_person_distance_m, m.min_person_clearance_m);
+    EXPECT_GT(m.path_irregularity_rad_per_m, 0.0);
+  }
+  EXPECT_GT(none.metrics.intimate_share, truth.metrics.intimate_share);
+}
+
+// People who ignore the robot walk into it when it stands in their way: the contact is counted
+// as the person's (person_into_robot), not the robot's.
+TEST(Episode, ContactsAreAttributedToWhoClosedIn) {
+  const io::Scenario s = io::read_scenario(kScenarios + "change_of_places.yaml");
+  EpisodeParams p;
+  p.people = RobotResponse::kIgnore;
+  const EpisodeResult r = run_episode(s, pipeline::PredictionMode::kNone, 0, p);
+  EXPECT_GE(r.metrics.person_collisions, 1);
+  EXPECT_EQ(r.metrics.person_collisions, r.metrics.robot_into_person + r.metrics.person_into_robot);
+  EXPECT_GE(r.metrics.person_into_robot, 1);
+  EXPECT_EQ(r.metrics.forced_yields, 0);  // they never brake
+}
+
 TEST(Episode, RgbdSensingFromRenderedFramesReachesTheGoalWithoutCollision) {
   // The closed loop from camera frames: HSR head camera → truth masks → positions → tracks.
   const io::Scenario s = io::read_scenario(kScenarios + "change_of_places.yaml");

@@ -28,7 +28,8 @@ void set_base_velocities_from_positions(Trajectory* t) {
 
 std::optional<Trajectory> passing_initialisation(const Trajectory& init,
                                                  const MovingObstacle& obstacle, int side,
-                                                 double pass_distance_m, double margin_m) {
+                                                 double pass_distance_m, double margin_m,
+                                                 double lateral_speed_mps) {
   const int n = init.size();
   if (n < 3 || obstacle.positions_m.empty()) return std::nullopt;
   int k_star = 0;
@@ -61,7 +62,10 @@ std::optional<Trajectory> passing_initialisation(const Trajectory& init,
   Trajectory out = init;
   for (int k = 1; k < n - 1; ++k) {
     double w = 1.0;
-    if (k < k_a) w = static_cast<double>(k) / k_a;
+    if (k < k_a)
+      w = std::min(1.0, std::max(static_cast<double>(k) / k_a,
+                                 (init.time(k) - init.time(0)) * lateral_speed_mps /
+                                     std::max(std::abs(shift), 1e-9)));
     if (k > k_b) w = static_cast<double>(n - 1 - k) / (n - 1 - k_b);
     out.states[k].head<2>() += w * shift * normal;
   }

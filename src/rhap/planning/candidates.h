@@ -6,8 +6,10 @@
 //   k* = argmin_k ‖b_k − c(t_k)‖ (b_k: the path's base position at support time t_k, c: the
 //   obstacle's position), n = the path's left normal at k*, δ = s·D − (b_k* − c(t_k*))·n,
 //   b_k ← b_k + w_k·δ·n,  s = ±1, D = r_obstacle + r_robot + margin,
-// w_k = 1 over the states where the path comes within D + margin of the obstacle, ramping linearly
-// to 0 at the start and the end states, base velocities re-derived from the bent positions.
+// w_k = 1 over the states where the path comes within D + margin of the obstacle and, before
+// them, from as early as the lateral speed allows (w_k = min(1, (t_k − t_0)·v_lat / |δ|)): get out
+// of the way first, not just in time; w ramps back to 0 at the end state. Base velocities are
+// re-derived from the bent positions.
 #include <optional>
 #include <vector>
 
@@ -31,7 +33,8 @@ struct MovingObstacle {
 // the path never comes within pass_distance_m + margin_m of it (no interaction).
 std::optional<Trajectory> passing_initialisation(const Trajectory& init,
                                                  const MovingObstacle& obstacle, int side,
-                                                 double pass_distance_m, double margin_m);
+                                                 double pass_distance_m, double margin_m,
+                                                 double lateral_speed_mps);
 
 // Base velocities of an SE(2)-base trajectory re-derived from its positions (central differences,
 // in each state's body frame); the first state's velocity is kept.

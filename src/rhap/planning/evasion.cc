@@ -17,6 +17,7 @@ void EvasionParams::validate() const {
   check(std::isfinite(hold_s) && hold_s >= 0, where, "hold_s must be >= 0");
   check(std::isfinite(sample_dt_s) && sample_dt_s > 0, where, "sample_dt_s must be > 0");
   check(max_tries >= 1, where, "max_tries must be >= 1");
+  check(std::isfinite(escape_gain_m) && escape_gain_m >= 0, where, "escape_gain_m must be >= 0");
   check(std::isfinite(threat_horizon_s) && threat_horizon_s >= 0, where,
         "threat_horizon_s must be >= 0");
   check(std::isfinite(threat_clearance_m), where, "threat_clearance_m must be finite");

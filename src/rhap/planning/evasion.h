@@ -25,6 +25,10 @@ struct EvasionParams {
   double hold_s = 4.0;        // a waypoint must stay free this long after the robot reaches it
   double sample_dt_s = 0.25;  // time step of the clearance scan
   int max_tries = 3;          // best-ranked targets handed to GPMP2 per cycle
+  // No waypoint stays free: escape along the plan with the most clearance when it has at least
+  // this much more than holding still (the robot never hands out a plan that is predicted to come
+  // closer to anything than standing where it is would).
+  double escape_gain_m = 0.02;
   void validate() const;
 };
 

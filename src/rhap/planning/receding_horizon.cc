@@ -34,6 +34,7 @@ void RecedingHorizonParams::validate() const {
   check(candidates >= 1, where, "candidates must be >= 1");
   check(candidate_threads >= 0, where, "candidate_threads must be >= 0 (0: the OpenMP setting)");
   check(std::isfinite(pass_margin_m) && pass_margin_m >= 0, where, "pass_margin_m must be >= 0");
+  check(std::isfinite(comfort_clearance_m), where, "comfort_clearance_m must be finite");
   evasion.validate();
 }
 
@@ -238,6 +239,8 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
   // 3. The cold path passing each moving obstacle on the left and on the right, nearest first.
   if (!se2 || static_cast<int>(inits->size()) >= K) return;
   const double footprint = footprint_radius_m(q);
+  const VecX& vmax = robot_->limits().velocity_max;
+  const double lateral_speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
   std::vector<std::pair<double, size_t>> order;
   for (size_t j = 0; j < obstacles_.size(); ++j) {
     double d = INFINITY;
@@ -251,8 +254,9 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
     (void)d;
     const MovingObstacle& o = obstacles_[j];
     for (int side : {+1, -1}) {
-      std::optional<Trajectory> bent = passing_initialisation(
-          cold, o, side, o.radius_m + footprint + params_.pass_margin_m, params_.pass_margin_m);
+      std::optional<Trajectory> bent =
+          passing_initialisation(cold, o, side, o.radius_m + footprint + params_.pass_margin_m,
+                                 params_.pass_margin_m, lateral_speed);
       if (bent) add(request(T_cold, n), std::move(*bent));
     }
   }
@@ -291,7 +295,14 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
   for (int c = 0; c < n; ++c) {
     const PlanResult& r = (*results)[c];
     charged += params_.budget_clock == BudgetClock::kModel ? charge_ms(r) : 0.0;
-    if (r.collision_free() && (best < 0 || r.solve.final_cost < (*results)[best].solve.final_cost))
+    if (!r.collision_free()) continue;
+    // Clearance up to the comfort margin first, then cost.
+    const double m = params_.comfort_clearance_m;
+    const double room = std::min(r.check.min_clearance_m, m);
+    const double best_room =
+        best < 0 ? -INFINITY : std::min((*results)[best].check.min_clearance_m, m);
+    if (best < 0 || room > best_room + 1e-9 ||
+        (room >= best_room - 1e-9 && r.solve.final_cost < (*results)[best].solve.final_cost))
       best = c;
   }
   out->charged_ms += params_.budget_clock == BudgetClock::kModel ? charged : sw.elapsed_ms();
@@ -376,11 +387,13 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     out.evading = evading_;
     return out;
   }
-  // Evade when standing still is unsafe: plan to the best-ranked safe waypoint.
+  // Evade when standing still is unsafe: plan to the best-ranked safe waypoint; with none safe,
+  // escape along the plan that keeps the most clearance, if that beats holding still.
   const EvasionParams& E = params_.evasion;
+  const double hold_c =
+      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s);
   if (E.enabled && robot_->base_type() == robot::BaseType::kPlanarSE2 &&
-      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s) <
-          E.threat_clearance_m) {
+      hold_c < E.threat_clearance_m) {
     const VecX& vmax = robot_->limits().velocity_max;
     const double speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
     const std::vector<EvasionTarget> targets =
@@ -390,7 +403,6 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     inits.clear();
     for (const EvasionTarget& w : targets) {
       if (static_cast<int>(requests.size()) >= params_.evasion.max_tries) break;
-      if (w.clearance_m < 0.0) break;  // ranked: the rest are no better
       PlanRequest r;
       r.start_q = q;
       r.start_v = v;
@@ -411,13 +423,36 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     out.plan_ms += ev.plan_ms;
     out.solves += ev.solves;
     out.charged_ms += ev.charged_ms;
-    // The first (best-ranked) waypoint whose plan is free and stays free while held there.
+    // The first (best-ranked) waypoint whose plan is free and stays free while held there; else
+    // the plan with the most clearance when it has more than holding still.
+    int chosen = -1;
+    double chosen_c = -INFINITY;
+    std::vector<double> c_hold(results.size(), -INFINITY);
     for (size_t c = 0; c < results.size(); ++c) {
       const PlanResult& r = results[c];
-      if (!r.collision_free()) continue;
-      const double hold_until = r.trajectory.time(r.trajectory.size() - 1) + params_.evasion.hold_s;
-      double c_hold = 0.0;
-      if (!collision_free_from(r.trajectory, t_s, &c_hold, hold_until)) continue;
+      if (r.trajectory.size() < 2 || r.status == PlanStatus::kSolverFailed) continue;
+      const double until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
+      const bool free = collision_free_from(r.trajectory, t_s, &c_hold[c], until);
+      if (free && r.collision_free()) {
+        chosen = static_cast<int>(c);
+        chosen_c = c_hold[c];
+        break;
+      }
+    }
+    bool escape = false;
+    if (chosen < 0) {
+      for (size_t c = 0; c < results.size(); ++c)
+        if (c_hold[c] > chosen_c) {
+          chosen = static_cast<int>(c);
+          chosen_c = c_hold[c];
+        }
+      escape = chosen >= 0 && chosen_c > hold_c + E.escape_gain_m;
+      if (!escape) chosen = -1;
+    }
+    if (chosen >= 0) {
+      const size_t c = static_cast<size_t>(chosen);
+      const PlanResult& r = results[c];
+      const double hold_until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
       if (!evading_) ++evasions_;
       adopt(r.trajectory);
       evading_ = true;
@@ -425,10 +460,11 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
       out.action = CycleAction::kEvaded;
       out.evading = true;
       out.last_plan = r;
-      out.message = "no plan to the goal (" + out.message + "); evading to (" +
+      out.message = "no plan to the goal (" + out.message + "); " +
+                    (escape ? "escaping" : "evading") + " to (" +
                     format_number(requests[c].goal_q[0]) + ", " +
-                    format_number(requests[c].goal_q[1]) + "), clearance " + format_number(c_hold) +
-                    " m";
+                    format_number(requests[c].goal_q[1]) + "), clearance " +
+                    format_number(chosen_c) + " m (holding still: " + format_number(hold_c) + " m)";
       return out;
     }
   }

@@ -12,9 +12,11 @@
 //      collision-free result counts as a failed attempt, and after more than max_failed_attempts
 //      in a row the shifted previous solution is left out (a recovery). candidates = 1 is the
 //      release's policy (warm start; straight-line restart);
-//   4. with no collision-free plan to the goal and none to keep, evade (evasion.h): plan to the
-//      best-ranked nearby waypoint that stays free over the horizon, follow it while it stays
-//      free, and try the goal again at every tick;
+//   4. with no collision-free plan to the goal and none to keep, and standing still predicted to
+//      be unsafe, evade (evasion.h): plan to the best-ranked nearby waypoint that stays free over
+//      the horizon, follow it while it stays free, and try the goal again at every tick; when no
+//      waypoint stays free, escape along the plan that keeps the most clearance, if it keeps more
+//      than standing still would (the one exception to the rule below, flagged in the message);
 //   5. with nothing collision-free at all, stop: hold the current configuration (reported).
 // The trajectory it hands out has always passed the dense collision check at the time it was
 // adopted or kept; a re-plan over cycle_budget_ms is discarded (keep the last checked one, or
@@ -60,6 +62,10 @@ struct RecedingHorizonParams {
   // Left/right candidates pass an obstacle at r_obstacle + r_footprint + this (r_footprint: the
   // robot's horizontal extent around its base at the current configuration).
   double pass_margin_m = 0.25;
+  // Among collision-free candidates, those whose clearance reaches this are preferred (then the
+  // cheapest); without one, the largest clearance wins: plans that pass predicted people with
+  // room to spare beat just-in-time ones, which an early prediction error turns into a block.
+  double comfort_clearance_m = 0.2;
   EvasionParams evasion;
   void validate() const;
 };

@@ -242,6 +242,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   std::vector<double> cycle_ms, plan_ms, charged_ms;
   std::vector<int> future_ids;
   bool in_contact = false, evading = false;
+  int last_candidate = -1;
   std::vector<Vec2> base_path = {q.head<2>()};  // the base position at every control step
   int person_steps = 0, zone_steps[3] = {0, 0, 0};
   double person_distance_sum = 0.0;
@@ -331,6 +332,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       if (last.plan.solves > 0) charged_ms.push_back(last.plan.charged_ms);
       if (last.plan.action == planning::CycleAction::kEvaded && !evading) ++m.evasions;
       evading = last.plan.evading;
+      if (last.plan.chosen_candidate >= 0) last_candidate = last.plan.chosen_candidate;
       ++m.cycles;
       cycle_ms.push_back(last.total_ms);
       if (last.plan.solves > 0) plan_ms.push_back(last.total_ms);
@@ -358,9 +360,9 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       for (size_t j = 0; j < people.size(); ++j) {
         const Vec2& p = people[j];
         const double d =
-            distance::cylinder_distance(VerticalCylinder{p, walker_radius_m,
-                                                         pp.composite.person.height_m, 0.0},
-                                        centres[s]) -
+            distance::cylinder_distance(
+                VerticalCylinder{p, walker_radius_m, pp.composite.person.height_m, 0.0},
+                centres[s]) -
             r;
         m.min_person_clearance_m = std::min(m.min_person_clearance_m, d);
         nearest_person = std::min(nearest_person, d);
@@ -419,6 +421,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         for (const WalkerState& w : walkers->walkers())
           if (w.present()) f.yielding.push_back(w.yielding ? 1 : 0);
       f.evading = evading;
+      f.candidate = last_candidate;
       f.action = last_action;
       f.message = last_message;
       result.frames.push_back(std::move(f));

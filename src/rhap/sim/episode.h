@@ -50,12 +50,15 @@ struct EpisodeParams {
   RobotResponse people = RobotResponse::kYieldLate;
   double yield_distance_m = 0.5;  // kYieldLate: braking starts this close (surfaces)
   int candidates = 4;             // re-plan initialisations (receding_horizon.h)
-  int candidate_threads = 0;           // ... optimised on this many threads (0: OpenMP setting)
+  int candidate_threads = 0;      // ... optimised on this many threads (0: OpenMP setting)
   // The person cylinder the planner keeps out of (distance/predicted_people.h): radius, and its
   // growth with prediction time. Metrics and walkers use the walkers' own radius.
   double planning_person_radius_m = 0.3;
   double radius_growth_mps = 0.0;
-  bool predictor_robot_factor = true;  // rhap: the predicted person keeps ε_r from the robot
+  // rhap: the predicted person keeps ε_r from the robot's current position (the paper's robot
+  // factor). Off: people like the paper's participants do not step around the robot, and a
+  // prediction that has them do so lets the planner stand in their way (docs/results.md).
+  bool predictor_robot_factor = false;
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay
@@ -111,6 +114,7 @@ struct Frame {
   bool collision = false;
   std::vector<int> yielding;  // per present person: 1 while braking for the robot
   bool evading = false;       // the robot follows an evasion plan
+  int candidate = -1;         // the re-plan candidate last adopted (receding_horizon.h)
   std::string action;         // the pipeline's last cycle action
   std::string message;        // ... and what it said
 };
