@@ -118,4 +118,76 @@ void write_line_plot(const std::string& path, const std::vector<PlotPanel>& pane
   io::write_png(path, img);
 }
 
+namespace {
+
+void draw_scene(cv::Mat& img, const cv::Rect& area, const ScenePanel& p) {
+  const int pad = 10, top = 28;
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  const auto grow = [&](double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  };
+  for (const auto& l : p.lines)
+    for (const auto& [x, y] : l.points_m) grow(x, y);
+  for (const auto& m : p.markers) grow(m.x_m, m.y_m);
+  if (!std::isfinite(x0)) x0 = y0 = 0, x1 = y1 = 1;
+  x0 -= 1, y0 -= 1, x1 += 1, y1 += 1;
+  const cv::Rect box(area.x + pad, area.y + top, area.width - 2 * pad, area.height - top - pad);
+  const double scale = std::min(box.width / (x1 - x0), box.height / (y1 - y0));
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  const auto px = [&](double x, double y) {
+    return cv::Point(box.x + box.width / 2 + static_cast<int>((x - cx) * scale),
+                     box.y + box.height / 2 - static_cast<int>((y - cy) * scale));
+  };
+  const cv::Scalar ink(40, 40, 40);
+  cv::rectangle(img, box, cv::Scalar(200, 200, 200), 1);
+  for (const auto& [x, y] : p.obstacles_m) {
+    const cv::Point q = px(x, y);
+    if (box.contains(q)) cv::circle(img, q, 1, cv::Scalar(170, 170, 170), -1);
+  }
+  cv::putText(img, p.title, cv::Point(area.x + pad, area.y + 18), cv::FONT_HERSHEY_SIMPLEX, 0.42,
+              ink, 1, cv::LINE_AA);
+  for (const auto& m : p.markers) {
+    const cv::Point q = px(m.x_m, m.y_m);
+    cv::drawMarker(img, q, cv::Scalar(40, 40, 200), cv::MARKER_STAR, 12, 1, cv::LINE_AA);
+    cv::putText(img, m.label, q + cv::Point(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.38,
+                cv::Scalar(40, 40, 200), 1, cv::LINE_AA);
+  }
+  for (const auto& l : p.lines) {
+    const cv::Scalar c = kColours[l.colour % std::size(kColours)];
+    for (size_t i = 0; i < l.points_m.size(); ++i) {
+      const cv::Point q = px(l.points_m[i].first, l.points_m[i].second);
+      if (i > 0 && (!l.dashed || i % 2 == 1))
+        cv::line(img, px(l.points_m[i - 1].first, l.points_m[i - 1].second), q, c, 2, cv::LINE_AA);
+      cv::circle(img, q, 2, c, -1, cv::LINE_AA);
+    }
+  }
+}
+
+}  // namespace
+
+void write_scene_plot(const std::string& path, const std::vector<ScenePanel>& panels, int columns) {
+  const int w = 420, h = 420, legend = 30;
+  columns =
+      std::max(1, std::min<int>(columns, static_cast<int>(std::max<size_t>(1, panels.size()))));
+  const int rows = static_cast<int>((panels.size() + columns - 1) / columns);
+  cv::Mat img(std::max(1, rows) * h + legend, columns * w, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (size_t i = 0; i < panels.size(); ++i)
+    draw_scene(img,
+               cv::Rect(static_cast<int>(i % columns) * w, static_cast<int>(i / columns) * h, w, h),
+               panels[i]);
+  if (!panels.empty()) {
+    int x = 10;
+    for (const auto& l : panels.front().lines) {
+      const cv::Point at(x, img.rows - 12);
+      const cv::Scalar c = kColours[l.colour % std::size(kColours)];
+      cv::line(img, at, at + cv::Point(22, 0), c, 2, cv::LINE_AA);
+      cv::putText(img, l.name, at + cv::Point(28, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+      x += 40 + 9 * static_cast<int>(l.name.size());
+    }
+  }
+  io::write_png(path, img);
+}
+
 }  // namespace rhap::cli

@@ -23,13 +23,14 @@ struct PredictBenchRow {
   int people = 0;          // per-person predictions timed
   double median_ms = 0.0;  // per person
   double p99_ms = 0.0;
-  double mean_iterations = 0.0;  // LM iterations (GP predictor only)
+  double mean_iterations = 0.0;  // LM iterations per person, all hypotheses (GP predictor only)
   double ratio_vs_cvm = 0.0;     // median / CVM's median (same run)
 };
 
 struct PredictBenchReport {
   std::vector<PredictBenchRow> rows;
-  double target_median_ms = 1.0;  // issue 4: ≤ 1 ms median per person
+  double target_median_ms = 1.0;     // rhap-k1: ≤ 1 ms median per person
+  double target_k3_median_ms = 3.0;  // rhap-k3: ≤ 3 ms
   bool target_met = false;
 };
 

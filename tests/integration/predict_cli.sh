@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The prediction CLI end to end on generated Oxford-IHM-like data: dataset generate, goals
-# discover (finds the 4 true goals), predict eval --json (rows with method/horizon/ade/fde; rhap
-# beats CVM from 3.2 s), --shard + predict merge = the unsharded table, --plot, and bad input
-# (exit 2, the file and line named).
+# discover (finds the 4 true goals), predict eval --json (rows with method/horizon/ade/fde and
+# kade/kfde/nll; rhap beats CVM from 3.2 s, with the paper's preset and with the defaults, with
+# goals from the file and discovered), --shard + predict merge = the unsharded table, --plot,
+# --diagnose / --plot-worst, and bad input (exit 2, the file and line named).
 set -uo pipefail
 rhap=$1
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
@@ -34,6 +35,23 @@ for h in (3.2,4.8,8.0):
   assert rows[(\"rhap\",h)][\"fde\"] < rows[(\"cvm\",h)][\"fde\"], h
   assert \"ade_std\" in rows[(\"rhap\",h)] and \"fde_std\" in rows[(\"rhap\",h)]"' \
   "--json rows; rhap beats CVM at 3.2, 4.8, 8.0 s"
+"$rhap" predict eval --dataset "$dir/w.csv" --map "$dir/w.map.yaml" --goals "$dir/w.goals.txt" \
+  --methods cvm,rhap --json --diagnose-horizon 3.2 --plot-worst 4 "$dir/worst.png" \
+  >"$dir/def.json" 2>/dev/null
+"$rhap" predict eval --dataset "$dir/w.csv" --map "$dir/w.map.yaml" --methods cvm,rhap --json \
+  --protocol atlas-causal >"$dir/disc.json" 2>/dev/null
+check '[ -s "$dir/worst.png" ] && $py -c "
+import json
+for f in (\"$dir/def.json\", \"$dir/disc.json\"):
+  rows={(r[\"method\"],r[\"horizon_s\"]):r for r in json.load(open(f))[\"rows\"]}
+  for h in (3.2,4.8,8.0):
+    assert rows[(\"rhap\",h)][\"ade\"] < rows[(\"cvm\",h)][\"ade\"], (f, h)
+    assert rows[(\"rhap\",h)][\"kade\"] <= rows[(\"rhap\",h)][\"ade\"] + 1e-9, (f, h)
+    assert rows[(\"cvm\",h)][\"kade\"] == rows[(\"cvm\",h)][\"ade\"] and \"nll\" in rows[(\"cvm\",h)]"' \
+  "defaults and discovered goals beat CVM; kADE <= ADE; --plot-worst writes a PNG"
+"$rhap" predict eval "${base[@]}" --goals "$dir/w.goals.txt" --methods cvm --diagnose \
+  >"$dir/diag.txt" 2>/dev/null
+check 'grep -q "| cause | people" "$dir/diag.txt"' "--diagnose prints the cause table"
 "$rhap" predict eval "${eval_args[@]}" --shard 0/2 --out "$dir/s0.json" >/dev/null 2>&1
 "$rhap" predict eval "${eval_args[@]}" --shard 1/2 --json >"$dir/s1.json" 2>/dev/null
 "$rhap" predict merge "$dir/s0.json" "$dir/s1.json" --json >"$dir/merged.json" 2>/dev/null
@@ -55,6 +73,7 @@ expect 2 "missing.txt" -- "$rhap" predict eval "${base[@]}" --goals "$dir/missin
 expect 2 "unknown method" -- "$rhap" predict eval "${base[@]}" --methods cvm,oracle
 expect 2 "horizon" -- "$rhap" predict eval "${eval_args[@]}" --horizons 1.7
 expect 2 "shard" -- "$rhap" predict eval "${eval_args[@]}" --shard 2/2
+expect 2 "plot-worst" -- "$rhap" predict eval "${eval_args[@]}" --plot-worst 0 "$dir/x.png"
 expect 2 "homography" -- "$rhap" predict eval --dataset "$dir/w.csv" --map "$dir/p.png"
 expect 2 "expected 2 shards" -- "$rhap" predict merge "$dir/s0.json"
 expect 2 "minutes" -- "$rhap" dataset generate --minutes 0 "$dir/x.csv"

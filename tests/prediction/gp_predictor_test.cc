@@ -28,6 +28,9 @@ PredictionScene one_person(const ObservedTrack& t) {
   return s;
 }
 
+// The paper's method (one hypothesis, its softmax intention): these tests pin the GP mechanics.
+GpPredictorParams paper() { return GpPredictorParams::paper_oxford_ihm(); }
+
 std::shared_ptr<const distance::DistanceField2> box_field(const Box2& box) {
   grid::OccupancyGrid2 occ(grid::GridGeometry2::make(Vec2i(240, 120), Vec2(-2.0, -3.0), 0.05), 0);
   grid::mark_box(occ, box);
@@ -37,19 +40,19 @@ std::shared_ptr<const distance::DistanceField2> box_field(const Box2& box) {
 
 TEST(GpPredictor, WithoutContextItIsConstantVelocity) {
   const PredictionScene scene = one_person(walking(Vec2(1, 2), Vec2(1.2, 0.3)));
-  const Prediction gp = GpPredictor().predict(scene, 20);
+  const Prediction gp = GpPredictor(paper()).predict(scene, 20);
   const Prediction cvm = CvmPredictor().predict(scene, 20);
   ASSERT_EQ(gp.size(), 1u);
   ASSERT_EQ(gp[0].size(), 20u);
   for (int k = 0; k < 20; ++k) EXPECT_LT((gp[0][k] - cvm[0][k]).norm(), 1e-6) << k;
-  const PersonPrediction p = GpPredictor().predict_person(scene, 0, 8.0);
+  const PersonPrediction p = GpPredictor(paper()).predict_person(scene, 0, 8.0);
   EXPECT_EQ(p.mode, PersonPrediction::Mode::kNoGoal);
 }
 
 TEST(GpPredictor, WalksToTheGoalAheadAndStaysThere) {
   PredictionScene scene = one_person(walking(Vec2(0, 0), Vec2(1.0, 0.0)));
   scene.goals_m = {Vec2(4.0, 0.0), Vec2(-4.0, 0.0)};
-  const GpPredictor predictor;
+  const GpPredictor predictor(paper());
   const PersonPrediction p = predictor.predict_person(scene, 0, 8.0);
   ASSERT_EQ(p.mode, PersonPrediction::Mode::kGoal);
   EXPECT_EQ(p.goal_index, 0);
@@ -64,7 +67,7 @@ TEST(GpPredictor, WalksToTheGoalAheadAndStaysThere) {
 TEST(GpPredictor, BendsTowardsAGoalToTheSideKeepingItsStartVelocity) {
   PredictionScene scene = one_person(walking(Vec2(0, 0), Vec2(1.0, 0.0)));
   scene.goals_m = {Vec2(3.0, 1.5)};
-  const PersonPrediction p = GpPredictor().predict_person(scene, 0, 8.0);
+  const PersonPrediction p = GpPredictor(paper()).predict_person(scene, 0, 8.0);
   ASSERT_EQ(p.mode, PersonPrediction::Mode::kGoal);
   // Start state honoured (σ = 1e-3), the end at the goal, y increasing monotonically.
   EXPECT_LT((p.trajectory.states.front().head<2>() - Vec2(0, 0)).norm(), 1e-2);
@@ -87,7 +90,7 @@ TEST(GpPredictor, KeepsOutOfObstaclesThatConstantVelocityHits) {
   PredictionScene scene = one_person(walking(Vec2(0, 0.25), Vec2(1.0, 0.0)));
   scene.obstacles = box_field(Box2{Vec2(3.0, -0.5), Vec2(3.6, 0.5)});
   const Prediction cvm = CvmPredictor().predict(scene, 20);
-  const Prediction gp = GpPredictor().predict(scene, 20);
+  const Prediction gp = GpPredictor(paper()).predict(scene, 20);
   double cvm_min = INFINITY, gp_min = INFINITY;
   for (int k = 0; k < 20; ++k) {
     cvm_min = std::min(cvm_min, scene.obstacles->distance(cvm[0][k]));
@@ -100,8 +103,8 @@ TEST(GpPredictor, KeepsOutOfObstaclesThatConstantVelocityHits) {
 TEST(GpPredictor, GivesWayToTheRobotOnlyWhenTheRobotFactorIsOn) {
   PredictionScene scene = one_person(walking(Vec2(0, 0.05), Vec2(1.0, 0.0)));
   scene.robot_positions_m.assign(25, Vec2(2.0, 0.0));  // the robot stands in the way
-  GpPredictorParams on;
-  GpPredictorParams off;
+  GpPredictorParams on = paper();
+  GpPredictorParams off = paper();
   off.use_robot = false;
   const Prediction with = GpPredictor(on).predict(scene, 20);
   const Prediction without = GpPredictor(off).predict(scene, 20);
@@ -116,11 +119,11 @@ TEST(GpPredictor, GivesWayToTheRobotOnlyWhenTheRobotFactorIsOn) {
 
 TEST(GpPredictor, StandsStillWithOneSampleOrTooSlow) {
   PredictionScene one = one_person(ObservedTrack{3, {Vec2(1, 1)}});
-  const PersonPrediction a = GpPredictor().predict_person(one, 0, 8.0);
+  const PersonPrediction a = GpPredictor(paper()).predict_person(one, 0, 8.0);
   EXPECT_EQ(a.mode, PersonPrediction::Mode::kStationary);
   EXPECT_EQ(a.position_at(20.0), Vec2(1, 1));
   const PredictionScene slow = one_person(walking(Vec2(1, 1), Vec2(0.05, 0.0)));
-  const Prediction p = GpPredictor().predict(slow, 5);
+  const Prediction p = GpPredictor(paper()).predict(slow, 5);
   for (const Vec2& q : p[0]) EXPECT_EQ(q, Vec2(1, 1));
 }
 
@@ -128,7 +131,7 @@ TEST(GpPredictor, SkipsGoalsHereOrInsideObstaclesAndCountsThem) {
   PredictionScene scene = one_person(walking(Vec2(0, 0.1), Vec2(1.0, 0.0)));
   scene.obstacles = box_field(Box2{Vec2(3.0, -0.5), Vec2(3.6, 0.5)});
   scene.goals_m = {Vec2(3.3, 0.0), Vec2(0.2, 0.1), Vec2(5.0, 2.0)};
-  const PersonPrediction p = GpPredictor().predict_person(scene, 0, 8.0);
+  const PersonPrediction p = GpPredictor(paper()).predict_person(scene, 0, 8.0);
   EXPECT_EQ(p.goals_in_obstacles, 1);
   EXPECT_EQ(p.goals_too_close, 1);
   ASSERT_EQ(p.candidate_goals, std::vector<int>{2});
@@ -138,16 +141,16 @@ TEST(GpPredictor, SkipsGoalsHereOrInsideObstaclesAndCountsThem) {
 TEST(GpPredictor, LowConfidenceOrNoIntentionDropsTheGoalFactor) {
   PredictionScene scene = one_person(walking(Vec2(0, 0), Vec2(1.0, 0.0)));
   scene.goals_m = {Vec2(4.0, 1.0), Vec2(4.0, -1.0)};  // symmetric: posterior ½ each
-  GpPredictorParams strict;
+  GpPredictorParams strict = paper();
   strict.intention.min_probability = 0.6;
   EXPECT_EQ(GpPredictor(strict).predict_person(scene, 0, 8.0).mode,
             PersonPrediction::Mode::kNoGoal);
-  GpPredictorParams no_intent;
+  GpPredictorParams no_intent = paper();
   no_intent.use_goals = false;
   const PersonPrediction p = GpPredictor(no_intent).predict_person(scene, 0, 8.0);
   EXPECT_EQ(p.mode, PersonPrediction::Mode::kNoGoal);
   EXPECT_TRUE(p.candidate_goals.empty());
-  GpPredictorParams facing;
+  GpPredictorParams facing = paper();
   facing.max_goal_bearing_rad = 0.1;  // both goals are ~0.25 rad off the heading
   const PersonPrediction q = GpPredictor(facing).predict_person(scene, 0, 8.0);
   EXPECT_EQ(q.mode, PersonPrediction::Mode::kNoGoal);
@@ -157,10 +160,11 @@ TEST(GpPredictor, LowConfidenceOrNoIntentionDropsTheGoalFactor) {
 TEST(GpPredictor, PositionsAtAnyTimeInterpolateTheSupports) {
   PredictionScene scene = one_person(walking(Vec2(0, 0), Vec2(1.0, 0.0)));
   scene.goals_m = {Vec2(3.0, 1.5)};
-  const PersonPrediction p = GpPredictor().predict_person(scene, 0, 8.0);
+  const PersonPrediction p = GpPredictor(paper()).predict_person(scene, 0, 8.0);
   for (int k = 0; k < p.trajectory.size(); ++k)
     EXPECT_LT((p.position_at(p.trajectory.time(k)) - p.trajectory.states[k].head<2>()).norm(),
-              1e-12);
+              k + 1 < p.trajectory.size() ? 5e-3 : 0.1)
+        << k;  // the path is sampled every 0.1 s (at arrival: within one sample's walk)
   // Between supports: continuous (no jumps bigger than speed × small step).
   for (double t = 10.0; t < 10.0 + p.trajectory.duration_s(); t += 0.01)
     EXPECT_LT((p.position_at(t + 0.01) - p.position_at(t)).norm(), 0.03);
@@ -172,7 +176,7 @@ TEST(GpPredictor, APersonOutsideTheMapWalksOnUnhindered) {
   // The map covers x ∈ [−2, 10], y ∈ [−3, 3]; the person walks at y = 5, outside it, along +x.
   PredictionScene scene = one_person(walking(Vec2(0, 5), Vec2(1.0, 0.0)));
   scene.obstacles = box_field(Box2{Vec2(3.0, -0.5), Vec2(3.6, 0.5)});
-  const Prediction gp = GpPredictor().predict(scene, 20);
+  const Prediction gp = GpPredictor(paper()).predict(scene, 20);
   const Prediction cvm = CvmPredictor().predict(scene, 20);
   for (int k = 0; k < 20; ++k) EXPECT_LT((gp[0][k] - cvm[0][k]).norm(), 1e-6) << k;
 }

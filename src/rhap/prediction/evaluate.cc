@@ -21,8 +21,22 @@ void check_shards(const EvaluationParams& p) {
 }
 
 // Scores `predicted` against problem `pb` at one horizon into `cell`.
-void score(const Prediction& predicted, const PredictionProblem& pb, EvaluationCell& cell) {
+void score(const Forecast& forecast, const PredictionProblem& pb, const ForecastScoreParams& fs,
+           EvaluationCell& cell) {
+  Prediction predicted;
+  for (const PersonForecast& f : forecast) predicted.push_back(f.mean_m);
   const ProblemError e = problem_error(predicted, pb.futures_m, cell.horizon_steps);
+  ForecastError k;
+  for (size_t i : e.index) {
+    const ForecastError f =
+        forecast_error(forecast[i], pb.futures_m[i], cell.horizon_steps, pb.scene.dt_s, fs);
+    k.kade_m += f.kade_m / e.index.size();
+    k.kfde_m += f.kfde_m / e.index.size();
+    k.nll += f.nll / e.index.size();
+  }
+  cell.kade_m.add(k.kade_m);
+  cell.kfde_m.add(k.kfde_m);
+  cell.nll.add(k.nll);
   cell.ade_m.add(e.mean.ade_m);
   cell.fde_m.add(e.mean.fde_m);
   for (size_t i = 0; i < e.people.size(); ++i) {
@@ -35,13 +49,13 @@ void score(const Prediction& predicted, const PredictionProblem& pb, EvaluationC
   }
 }
 
-Prediction run(const Predictor& predictor, const PredictionProblem& pb, size_t index, int horizon) {
+Forecast run(const Predictor& predictor, const PredictionProblem& pb, size_t index, int horizon) {
   const std::string where = "evaluate: method " + predictor.name() + ", problem " +
                             std::to_string(index) + " (t_now " + std::to_string(pb.scene.t_now_s) +
                             " s)";
-  Prediction out;
+  Forecast out;
   try {
-    out = predictor.predict(pb.scene, horizon);
+    out = predictor.forecast(pb.scene, horizon);
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
   }
@@ -49,13 +63,15 @@ Prediction run(const Predictor& predictor, const PredictionProblem& pb, size_t i
         "predicted " + std::to_string(out.size()) + " people, the scene has " +
             std::to_string(pb.scene.people.size()));
   for (size_t i = 0; i < out.size(); ++i) {
-    check(static_cast<int>(out[i].size()) >= horizon, where,
-          "prediction of person " + std::to_string(pb.scene.people[i].id) + " has " +
-              std::to_string(out[i].size()) + " steps, needs " + std::to_string(horizon));
-    for (const Vec2& p : out[i]) {
-      check(p.allFinite(), where,
-            "non-finite predicted position for person " + std::to_string(pb.scene.people[i].id));
-    }
+    const std::string who = "person " + std::to_string(pb.scene.people[i].id);
+    check(static_cast<int>(out[i].mean_m.size()) >= horizon, where,
+          "prediction of " + who + " has " + std::to_string(out[i].mean_m.size()) +
+              " steps, needs " + std::to_string(horizon));
+    for (const Vec2& p : out[i].mean_m)
+      check(p.allFinite(), where, "non-finite predicted position for " + who);
+    for (const std::vector<Vec2>& h : out[i].hypotheses_m)
+      for (const Vec2& p : h)
+        check(p.allFinite(), where, "non-finite hypothesis position for " + who);
   }
   return out;
 }
@@ -79,10 +95,11 @@ void score_problems(const std::vector<PredictionProblem>& problems, const Predic
     const PredictionProblem& pb = problems[i];
     if (params.predict_each_horizon) {
       for (size_t c : cells)
-        score(run(predictor, pb, i, result.cells[c].horizon_steps), pb, result.cells[c]);
+        score(run(predictor, pb, i, result.cells[c].horizon_steps), pb, params.forecast_scores,
+              result.cells[c]);
     } else {
-      const Prediction p = run(predictor, pb, i, longest);
-      for (size_t c : cells) score(p, pb, result.cells[c]);
+      const Forecast p = run(predictor, pb, i, longest);
+      for (size_t c : cells) score(p, pb, params.forecast_scores, result.cells[c]);
     }
   }
   if (params.progress) params.progress(predictor.name(), done, total);
@@ -190,7 +207,10 @@ EvaluationTable evaluate(const Dataset& dataset, const ProtocolParams& protocol,
   if (!params.windows_per_horizon) {
     const int longest = *std::max_element(steps.begin(), steps.end());
     std::vector<PredictionProblem> problems = extract_problems(dataset, protocol, longest);
-    for (PredictionProblem& pb : problems) apply_context(pb.scene, params.context);
+    for (PredictionProblem& pb : problems) {
+      apply_context(pb.scene, params.context);
+      if (params.scene_context) params.scene_context(pb.scene);
+    }
     table = evaluate_problems(problems, protocol.step_s, predictors, params);
   } else {
     table.shard_index = params.shard_index;
@@ -200,7 +220,10 @@ EvaluationTable evaluate(const Dataset& dataset, const ProtocolParams& protocol,
     }
     for (size_t h = 0; h < steps.size(); ++h) {
       std::vector<PredictionProblem> problems = extract_problems(dataset, protocol, steps[h]);
-      for (PredictionProblem& pb : problems) apply_context(pb.scene, params.context);
+      for (PredictionProblem& pb : problems) {
+        apply_context(pb.scene, params.context);
+        if (params.scene_context) params.scene_context(pb.scene);
+      }
       for (size_t m = 0; m < predictors.size(); ++m) {
         score_problems(problems, *predictors[m], params, {h}, table.methods[m]);
       }
@@ -246,6 +269,9 @@ EvaluationTable merge_shards(const std::vector<EvaluationTable>& shards) {
         y.fde_m.merge(x.fde_m);
         y.agent_ade_m.merge(x.agent_ade_m);
         y.agent_fde_m.merge(x.agent_fde_m);
+        y.kade_m.merge(x.kade_m);
+        y.kfde_m.merge(x.kfde_m);
+        y.nll.merge(x.nll);
         for (const auto& [id, tr] : x.tracks) {
           TrackSums& z = y.tracks[id];
           z.count += tr.count;
@@ -277,6 +303,9 @@ void to_json(nlohmann::json& j, const EvaluationTable& table) {
       to_json(cj["fde_m"], c.fde_m);
       to_json(cj["agent_ade_m"], c.agent_ade_m);
       to_json(cj["agent_fde_m"], c.agent_fde_m);
+      to_json(cj["kade_m"], c.kade_m);
+      to_json(cj["kfde_m"], c.kfde_m);
+      to_json(cj["nll"], c.nll);
       const DisplacementError pt = c.per_track_mean();
       cj["track_count"] = c.tracks.size();
       cj["track_mean_ade_m"] = pt.ade_m;
@@ -315,6 +344,11 @@ void from_json(const nlohmann::json& j, EvaluationTable& table) {
         c.fde_m = stats_from_json(cj.at("fde_m"));
         c.agent_ade_m = stats_from_json(cj.at("agent_ade_m"));
         c.agent_fde_m = stats_from_json(cj.at("agent_fde_m"));
+        if (cj.contains("kade_m")) {
+          c.kade_m = stats_from_json(cj.at("kade_m"));
+          c.kfde_m = stats_from_json(cj.at("kfde_m"));
+          c.nll = stats_from_json(cj.at("nll"));
+        }
         for (const nlohmann::json& tj : cj.at("tracks")) {
           TrackSums t;
           t.count = tj.at("count").get<int64_t>();
@@ -339,7 +373,7 @@ std::string format_table(const EvaluationTable& table) {
   if (table.shard_count > 1) s << ", shard " << table.shard_index << " of " << table.shard_count;
   s << "\n";
   s << "method      horizon  problems  ADE mean±std (m)  FDE mean±std (m)  agents  agent ADE/FDE"
-       "   tracks  track ADE/FDE\n";
+       "   tracks  track ADE/FDE  kADE/kFDE      NLL\n";
   for (const MethodResult& m : table.methods) {
     for (const EvaluationCell& c : m.cells) {
       const DisplacementError pt = c.per_track_mean();
@@ -348,10 +382,11 @@ std::string format_table(const EvaluationTable& table) {
                     static_cast<long long>(c.problems()));
       s << head << fmt("%.3f ± %.3f     ", c.ade_m.mean(), c.ade_m.std())
         << fmt("%.3f ± %.3f     ", c.fde_m.mean(), c.fde_m.std());
-      char tail[96];
-      std::snprintf(tail, sizeof tail, "%6lld  %.3f / %.3f   %6zu  %.3f / %.3f\n",
-                    static_cast<long long>(c.agent_ade_m.count), c.agent_ade_m.mean(),
-                    c.agent_fde_m.mean(), c.tracks.size(), pt.ade_m, pt.fde_m);
+      char tail[160];
+      std::snprintf(
+          tail, sizeof tail, "%6lld  %.3f / %.3f   %6zu  %.3f / %.3f  %.3f / %.3f  %6.2f\n",
+          static_cast<long long>(c.agent_ade_m.count), c.agent_ade_m.mean(), c.agent_fde_m.mean(),
+          c.tracks.size(), pt.ade_m, pt.fde_m, c.kade_m.mean(), c.kfde_m.mean(), c.nll.mean());
       s << tail;
     }
   }

@@ -1,9 +1,10 @@
 #pragma once
-// Runs predictors over a dataset's problems (protocol.h) and tabulates ADE/FDE (metrics.h) per
-// method × horizon. Per cell:  problems — mean ± std over problems of the per-problem mean over
-// people (ATLAS's figure);  agents — over every (person, problem) pair;  tracks — the mean over
-// track ids of each track's mean, so long tracks do not dominate. All figures are kept as counts,
-// sums and sums of squares, so shards (`shard k of N` = problems k, k+N, …) merge exactly.
+// Runs predictors over a dataset's problems (protocol.h) and tabulates ADE/FDE (metrics.h) and
+// the multi-hypothesis kADE / kFDE / NLL (forecast_metrics.h) per method × horizon. Per cell:
+// problems — mean ± std over problems of the per-problem mean over people (ATLAS's figure);  agents
+// — over every (person, problem) pair;  tracks — the mean over track ids of each track's mean, so
+// long tracks do not dominate. All figures are kept as counts, sums and sums of squares, so shards
+// (`shard k of N` = problems k, k+N, …) merge exactly.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rhap/prediction/forecast_metrics.h"
 #include "rhap/prediction/metrics.h"
 #include "rhap/prediction/protocol.h"
 #include "rhap/prediction/scene.h"
@@ -31,6 +33,10 @@ struct EvaluationParams {
   int shard_count = 1;
   // evaluate(): goals and maps given to every extracted problem (apply_context).
   SceneContext context;
+  // evaluate(): then called on every extracted scene (may be empty), e.g. to set the goals known
+  // at the scene's t_now_s (causal_goals.h).
+  std::function<void(PredictionScene&)> scene_context;
+  ForecastScoreParams forecast_scores;  // k = 3, NLL σ = 0.1 m + 0.2 m/s · t
   // Called after each scored problem with (problems done, problems in this shard) per method
   // pass; may be empty.
   std::function<void(const std::string& method, int64_t done, int64_t total)> progress;
@@ -47,6 +53,7 @@ struct EvaluationCell {
   int horizon_steps = 0;
   RunningStats ade_m, fde_m;              // over problems
   RunningStats agent_ade_m, agent_fde_m;  // over (person, problem) pairs
+  RunningStats kade_m, kfde_m, nll;       // over problems (per-problem mean over people)
   std::map<int, TrackSums> tracks;        // per track id
 
   int64_t problems() const { return ade_m.count; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "rhap/core/error.h"
 #include "rhap/distance/primitives.h"
@@ -11,6 +12,7 @@
 #include "rhap/planning/interpolated_factors.h"
 #include "rhap/planning/obstacle_factor.h"
 #include "rhap/planning/prior_factor.h"
+#include "rhap/prediction/geodesic.h"
 #include "rhap/robot/point_robot.h"
 
 namespace rhap::prediction {
@@ -46,6 +48,19 @@ class SceneObstacleField final : public distance::DistanceField2 {
   std::vector<PointObstacle> points_;
 };
 
+// Moves p out of an obstacle along the field's gradient to clearance_m beyond its surface;
+// false when that does not reach free space.
+bool snap_to_free(const distance::DistanceField2& field, Vec2* p, double clearance_m = 0.3) {
+  for (int it = 0; it < 20; ++it) {
+    Vec2 J;
+    const double d = field.distance(*p, &J);
+    if (d >= clearance_m) return true;
+    if (!(J.squaredNorm() > 0.0)) return d >= 0.0;
+    *p += (clearance_m - d + 0.02) * J.normalized();
+  }
+  return field.distance(*p, nullptr) >= 0.0;
+}
+
 }  // namespace
 
 GpPredictorParams::GpPredictorParams() {
@@ -56,11 +71,15 @@ GpPredictorParams::GpPredictorParams() {
 GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   GpPredictorParams p;
   p.qc = 0.2;
+  p.use_calibrated_intention = false;
+  p.blend = false;
+  p.max_goal_hypotheses = 1;
+  p.speed_steps = 1;
   return p;
 }
 
 GpPredictorParams GpPredictorParams::paper_thor() {
-  GpPredictorParams p;
+  GpPredictorParams p = paper_oxford_ihm();
   p.qc = 0.05;
   return p;
 }
@@ -76,6 +95,7 @@ void GpPredictorParams::validate() const {
   };
   positive(qc, "qc");
   non_negative(obstacle_epsilon_m, "obstacle_epsilon_m");
+  non_negative(route_obstacle_epsilon_m, "route_obstacle_epsilon_m");
   positive(obstacle_sigma, "obstacle_sigma");
   non_negative(robot_epsilon_m, "robot_epsilon_m");
   positive(robot_sigma, "robot_sigma");
@@ -90,19 +110,128 @@ void GpPredictorParams::validate() const {
   check(max_intervals >= 1, where, "max_intervals must be >= 1");
   check(check_inter >= 0, where, "check_inter must be >= 0");
   check(velocity_steps >= 1, where, "velocity_steps must be >= 1");
+  check(speed_steps >= 1, where, "speed_steps must be >= 1");
+  non_negative(goal_radius_m, "goal_radius_m");
+  check(max_goal_hypotheses >= 1, where, "max_goal_hypotheses must be >= 1");
+  check(std::isfinite(min_hypothesis_probability) && min_hypothesis_probability >= 0.0 &&
+            min_hypothesis_probability <= 1.0,
+        where, "min_hypothesis_probability must be in [0, 1]");
+  positive(path_dt_s, "path_dt_s");
   intention.validate(where + ".intention");
+  hypotheses.validate(where + ".hypotheses");
+  check(std::isfinite(discovered_none_prior) && discovered_none_prior >= 0.0 &&
+            discovered_none_prior <= 1.0,
+        where, "discovered_none_prior must be in [0, 1]");
   lm.validate();
 }
 
 Vec2 PersonPrediction::position_at(double t_s) const {
-  if (trajectory.states.empty()) return start_m;
-  VecX q;
-  trajectory.at(std::max(t_s, trajectory.t0_s), &q);
-  return Vec2(q[0], q[1]);
+  if (path.positions_m.empty()) return start_m;
+  return path.at(t_s);
 }
 
 GpPredictor::GpPredictor(GpPredictorParams params) : params_(std::move(params)) {
   params_.validate();
+}
+
+void GpPredictor::solve(const PredictionScene& scene, const distance::DistanceField2* obstacles,
+                        PersonPrediction& person, PredictedHypothesis& h, double duration_s,
+                        double horizon_s) const {
+  const bool to_goal = h.goal_index >= 0;
+  const Vec2 goal = h.goal_m;
+  const int intervals =
+      std::clamp(static_cast<int>(std::ceil(duration_s / params_.support_dt_s - 1e-9)), 1,
+                 params_.max_intervals);
+  const double dt = duration_s / intervals;
+  const int n = intervals + 1;
+  const MatX Qc = params_.qc * MatX::Identity(2, 2);
+
+  // Initial guess: a straight line at constant velocity (to the goal, or along v_now).
+  planning::Trajectory& traj = h.trajectory;
+  traj.t0_s = scene.t_now_s;
+  traj.dt_s = dt;
+  traj.base = robot::BaseType::kVector;
+  traj.Qc = Qc;
+  const Vec2 v_line = to_goal ? Vec2((goal - person.start_m) / duration_s) : person.velocity_mps;
+  traj.states.resize(n);
+  const double route_length = to_goal ? GoalGeodesics::length(h.route_m) : 0.0;
+  for (int k = 0; k < n; ++k) {
+    VecX s(4);
+    if (to_goal && h.route_m.size() >= 2 && route_length > 0.0) {
+      // Along the walking path at constant speed.
+      double left = route_length * k / (n - 1);
+      size_t j = 1;
+      while (j + 1 < h.route_m.size() && left > (h.route_m[j] - h.route_m[j - 1]).norm()) {
+        left -= (h.route_m[j] - h.route_m[j - 1]).norm();
+        ++j;
+      }
+      const Vec2 seg = h.route_m[j] - h.route_m[j - 1];
+      const Vec2 u = seg.norm() > 0.0 ? Vec2(seg.normalized()) : Vec2::Zero().eval();
+      s << h.route_m[j - 1] + u * std::min(left, seg.norm()), u * (route_length / duration_s);
+    } else {
+      s << person.start_m + v_line * (k * dt), v_line;
+    }
+    traj.states[k] = s;
+  }
+
+  // The factor graph.
+  auto person_model = std::make_shared<robot::PointRobot>(2, 0.0);
+  std::shared_ptr<const distance::DistanceField2> shared_obstacles(
+      obstacles, [](const distance::DistanceField2*) {});
+  auto field = std::make_shared<distance::StaticTimedField<2>>(shared_obstacles);
+  const double epsilon = to_goal && h.route_m.size() > 2 ? params_.route_obstacle_epsilon_m
+                                                         : params_.obstacle_epsilon_m;
+  const planning::ObstacleCostParams obstacle{epsilon, params_.obstacle_sigma};
+  std::shared_ptr<const planning::MovingPoint<2>> robot;
+  if (params_.use_robot && !scene.robot_positions_m.empty()) {
+    std::vector<double> times;
+    for (size_t k = 0; k < scene.robot_positions_m.size(); ++k)
+      times.push_back(scene.t_now_s + static_cast<double>(k) * scene.dt_s);
+    robot = std::make_shared<planning::MovingPoint<2>>(times, scene.robot_positions_m);
+  }
+  graph::FactorGraph graph;
+  graph.add(std::make_shared<planning::StatePriorFactor>(0, person.start_m, person.velocity_mps,
+                                                         params_.start_sigma, params_.start_sigma));
+  if (to_goal) {
+    graph.add(std::make_shared<planning::StatePriorFactor>(
+        n - 1, goal, Vec2::Zero().eval(), params_.goal_sigma, params_.goal_velocity_sigma));
+  }
+  std::vector<gp::GpInterpolator> interps;
+  for (int j = 1; j <= params_.check_inter; ++j)
+    interps.emplace_back(dt * j / (params_.check_inter + 1), dt, Qc);
+  const auto gp_constants = planning::GpPriorConstants::make(robot::BaseType::kVector, dt, Qc);
+  for (int k = 0; k + 1 < n; ++k) {
+    graph.add(std::make_shared<planning::GpPriorFactor>(k, k + 1, gp_constants));
+    if (obstacles) {
+      for (const gp::GpInterpolator& it : interps)
+        graph.add(std::make_shared<planning::InterpolatedObstacleFactor<2>>(
+            k, k + 1, person_model, field, traj.time(k), it, obstacle));
+    }
+  }
+  for (int k = 1; k < n; ++k) {
+    if (obstacles)
+      graph.add(std::make_shared<planning::ObstacleFactor<2>>(k, person_model, field, traj.time(k),
+                                                              obstacle));
+    if (robot)
+      graph.add(std::make_shared<planning::AvoidanceFactor<2>>(
+          k, person_model, robot, traj.time(k), params_.robot_epsilon_m, params_.robot_sigma));
+  }
+
+  graph::Values values(traj.states);
+  h.solve = graph::solve_lm(graph, &values, params_.lm);
+  traj.states = values.vars();
+
+  // The path, sampled from t_now over the horizon (the person stays at the goal after T).
+  h.path.t0_s = scene.t_now_s;
+  h.path.dt_s = params_.path_dt_s;
+  const int samples = static_cast<int>(std::ceil(horizon_s / params_.path_dt_s - 1e-9)) + 1;
+  h.path.positions_m.resize(samples);
+  VecX q;
+  for (int k = 0; k < samples; ++k) {
+    traj.at(scene.t_now_s + std::min(k * params_.path_dt_s, traj.duration_s()), &q);
+    h.path.positions_m[k] = Vec2(q[0], q[1]);
+  }
+  if (params_.keep_free) keep_in_free_space(h.path.positions_m, obstacles);
 }
 
 PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_t person,
@@ -123,9 +252,15 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
   PersonPrediction out;
   out.id = track.id;
   out.start_m = x.back();
+  out.path.t0_s = scene.t_now_s;
+  out.path.positions_m = {out.start_m};
+  double mean_speed = 0.0;
   if (x.size() >= 2) {
     const int m = std::min<int>(params_.velocity_steps, static_cast<int>(x.size()) - 1);
     out.velocity_mps = (x.back() - x[x.size() - 1 - m]) / (m * scene.dt_s);
+    const int ms = std::min<int>(params_.speed_steps, static_cast<int>(x.size()) - 1);
+    for (int j = 0; j < ms; ++j) mean_speed += (x[x.size() - 1 - j] - x[x.size() - 2 - j]).norm();
+    mean_speed /= ms * scene.dt_s;
   }
   const double speed = out.velocity_mps.norm();
   if (x.size() < 2 || speed < params_.min_speed_mps || horizon_s == 0.0) {
@@ -133,9 +268,16 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
     return out;
   }
 
-  auto obstacles = std::make_shared<SceneObstacleField>(scene.obstacles, scene.point_obstacles);
+  std::unique_ptr<SceneObstacleField> scene_obstacles;
+  if (params_.use_map && (scene.obstacles || !scene.point_obstacles.empty()))
+    scene_obstacles = std::make_unique<SceneObstacleField>(scene.obstacles, scene.point_obstacles);
+  const distance::DistanceField2* obstacles = scene_obstacles.get();
 
-  // Intention over the goals that are neither here nor inside an obstacle.
+  // The hypotheses: (goal index into scene.goals_m or −1, weight), and where each goal is.
+  std::vector<std::pair<int, double>> chosen;
+  std::map<int, Vec2> goal_at;
+  std::map<int, std::vector<Vec2>> route_of;  // walking paths (geodesic.h)
+  std::vector<std::vector<Vec2>> routes;
   if (params_.use_goals && !scene.goals_m.empty()) {
     check(scene.goal_prior.empty() || scene.goal_prior.size() == scene.goals_m.size(), where,
           "goal_prior must be empty or have one value per goal");
@@ -148,117 +290,162 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
         ++out.goals_too_close;
         continue;
       }
-      if (!obstacles->empty() && obstacles->distance(g, nullptr) < 0.0) {
+      Vec2 free_g = g;
+      if (obstacles && obstacles->distance(g, nullptr) < 0.0) {
         ++out.goals_in_obstacles;
-        continue;
+        if (!params_.use_calibrated_intention || !snap_to_free(*obstacles, &free_g)) continue;
       }
       out.candidate_goals.push_back(static_cast<int>(k));
-      goals.push_back(g);
+      goals.push_back(free_g);
       prior.push_back(scene.goal_prior.empty() ? 1.0 : scene.goal_prior[k]);
     }
     double prior_sum = 0.0;
     for (double p : prior) prior_sum += p;
-    if (!goals.empty() && prior_sum > 0.0) {
+    if (!goals.empty() && prior_sum > 0.0 && params_.use_calibrated_intention) {
+      GoalHypothesisParams hp = params_.hypotheses;
+      if (scene.goals_discovered) hp.none_prior = params_.discovered_none_prior;
+      if (params_.use_walking_paths && obstacles && scene.goal_paths) {
+        // Bearings to the first leg of each goal's walking path, from the mean heading.
+        double heading = 0.0;
+        const bool moving = mean_heading(x, scene.dt_s, params_.hypotheses.history_steps,
+                                         params_.hypotheses.min_speed_mps, &heading);
+        std::vector<double> bearings;
+        for (const Vec2& g : goals) {
+          routes.push_back(scene.goal_paths->path(out.start_m, g));
+          const Vec2 d = routes.back()[1] - routes.back()[0];
+          if (moving) bearings.push_back(wrap_angle(std::atan2(d.y(), d.x()) - heading));
+        }
+        out.posterior = goal_posterior(bearings, goals.size(), prior, hp);
+      } else {
+        out.posterior = goal_posterior(x, scene.dt_s, goals, prior, hp);
+      }
+      out.intention = out.posterior.bearings;
+      std::vector<int> order(goals.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+      std::sort(order.begin(), order.end(),
+                [&](int a, int b) { return out.posterior.goal[a] > out.posterior.goal[b]; });
+      for (int k : order) {
+        if (static_cast<int>(chosen.size()) >= params_.max_goal_hypotheses) break;
+        const double p = out.posterior.goal[k];
+        if (p < params_.min_hypothesis_probability || p <= 0.0) break;
+        if (std::abs(out.intention.mean_relative_bearing_rad.empty()
+                         ? 0.0
+                         : out.intention.mean_relative_bearing_rad[k]) >
+            params_.max_goal_bearing_rad) {
+          if (chosen.empty()) out.goal_refused_bearing = true;
+          continue;
+        }
+        chosen.emplace_back(out.candidate_goals[k], p);
+        goal_at[out.candidate_goals[k]] = goals[k];
+        if (!routes.empty()) route_of[out.candidate_goals[k]] = routes[k];
+      }
+      if (out.posterior.none > 0.0 || chosen.empty()) chosen.emplace_back(-1, out.posterior.none);
+    } else if (!goals.empty() && prior_sum > 0.0) {
       out.intention = IntentionRecogniser(params_.intention).estimate(x, scene.dt_s, goals, prior);
       if (out.intention.has_goal() &&
           std::abs(out.intention.mean_relative_bearing_rad[out.intention.goal_index]) >
               params_.max_goal_bearing_rad) {
         out.goal_refused_bearing = true;
       } else if (out.intention.has_goal()) {
-        out.goal_index = out.candidate_goals[out.intention.goal_index];
-        out.goal_m = scene.goals_m[out.goal_index];
+        chosen.emplace_back(out.candidate_goals[out.intention.goal_index], 1.0);
+        goal_at[chosen.back().first] = goals[out.intention.goal_index];
       }
     }
   }
-
-  // Duration and support states.
-  double duration_s = horizon_s;
-  if (out.goal_index >= 0) {
-    out.mode = PersonPrediction::Mode::kGoal;
-    duration_s = std::min((out.goal_m - out.start_m).norm() / speed, params_.max_duration_s);
-  } else {
-    out.mode = PersonPrediction::Mode::kNoGoal;
-  }
-  const int intervals =
-      std::clamp(static_cast<int>(std::ceil(duration_s / params_.support_dt_s - 1e-9)), 1,
-                 params_.max_intervals);
-  const double dt = duration_s / intervals;
-  const int n = intervals + 1;
-  const MatX Qc = params_.qc * MatX::Identity(2, 2);
-
-  // Initial guess: a straight line at constant velocity (to the goal, or along v_now).
-  planning::Trajectory& traj = out.trajectory;
-  traj.t0_s = scene.t_now_s;
-  traj.dt_s = dt;
-  traj.base = robot::BaseType::kVector;
-  traj.Qc = Qc;
-  const Vec2 v_line = out.mode == PersonPrediction::Mode::kGoal
-                          ? Vec2((out.goal_m - out.start_m) / duration_s)
-                          : out.velocity_mps;
-  traj.states.resize(n);
-  for (int k = 0; k < n; ++k) {
-    VecX s(4);
-    s << out.start_m + v_line * (k * dt), v_line;
-    traj.states[k] = s;
+  if (chosen.empty()) chosen.emplace_back(-1, 1.0);
+  // Most probable first; without the blend only the most probable one is solved.
+  std::stable_sort(chosen.begin(), chosen.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (!params_.blend) chosen.resize(1);
+  double total = 0.0;
+  for (const auto& c : chosen) total += c.second;
+  if (!(total > 0.0)) {
+    for (auto& c : chosen) c.second = 1.0;
+    total = static_cast<double>(chosen.size());
   }
 
-  // The factor graph.
-  auto person_model = std::make_shared<robot::PointRobot>(2, 0.0);
-  auto field = std::make_shared<distance::StaticTimedField<2>>(obstacles);
-  const planning::ObstacleCostParams obstacle{params_.obstacle_epsilon_m, params_.obstacle_sigma};
-  std::shared_ptr<const planning::MovingPoint<2>> robot;
-  if (params_.use_robot && !scene.robot_positions_m.empty()) {
-    std::vector<double> times;
-    for (size_t k = 0; k < scene.robot_positions_m.size(); ++k)
-      times.push_back(scene.t_now_s + static_cast<double>(k) * scene.dt_s);
-    robot = std::make_shared<planning::MovingPoint<2>>(times, scene.robot_positions_m);
-  }
-  graph::FactorGraph graph;
-  graph.add(std::make_shared<planning::StatePriorFactor>(0, out.start_m, out.velocity_mps,
-                                                         params_.start_sigma, params_.start_sigma));
-  if (out.mode == PersonPrediction::Mode::kGoal) {
-    graph.add(std::make_shared<planning::StatePriorFactor>(
-        n - 1, out.goal_m, Vec2::Zero().eval(), params_.goal_sigma, params_.goal_velocity_sigma));
-  }
-  std::vector<gp::GpInterpolator> interps;
-  for (int j = 1; j <= params_.check_inter; ++j)
-    interps.emplace_back(dt * j / (params_.check_inter + 1), dt, Qc);
-  const auto gp_constants = planning::GpPriorConstants::make(robot::BaseType::kVector, dt, Qc);
-  for (int k = 0; k + 1 < n; ++k) {
-    graph.add(std::make_shared<planning::GpPriorFactor>(k, k + 1, gp_constants));
-    if (!obstacles->empty()) {
-      for (const gp::GpInterpolator& it : interps)
-        graph.add(std::make_shared<planning::InterpolatedObstacleFactor<2>>(
-            k, k + 1, person_model, field, traj.time(k), it, obstacle));
+  for (const auto& [goal, weight] : chosen) {
+    PredictedHypothesis h;
+    h.goal_index = goal;
+    h.probability = weight / total;
+    double duration_s = horizon_s;
+    if (goal >= 0) {
+      h.goal_m = goal_at.at(goal);
+      const auto r = route_of.find(goal);
+      if (r != route_of.end()) h.route_m = r->second;
+      const double s = std::max(mean_speed, params_.min_speed_mps);
+      if (h.route_m.size() < 2) h.route_m = {out.start_m, h.goal_m};
+      // Stop goal_radius_m before the goal point (keeping at least a tenth of the path).
+      double length = GoalGeodesics::length(h.route_m);
+      const double cut = std::min(params_.goal_radius_m, 0.9 * length);
+      if (cut > 0.0) {
+        double left = cut;
+        while (h.route_m.size() > 2 &&
+               (h.route_m.back() - h.route_m[h.route_m.size() - 2]).norm() <= left) {
+          left -= (h.route_m.back() - h.route_m[h.route_m.size() - 2]).norm();
+          h.route_m.pop_back();
+        }
+        const Vec2 a = h.route_m[h.route_m.size() - 2];
+        Vec2& b = h.route_m.back();
+        b = a + (b - a) * (1.0 - left / (b - a).norm());
+        h.goal_m = b;
+        length -= cut;
+      }
+      duration_s = std::min(length / s, params_.max_duration_s);
     }
-  }
-  for (int k = 1; k < n; ++k) {
-    if (!obstacles->empty())
-      graph.add(std::make_shared<planning::ObstacleFactor<2>>(k, person_model, field, traj.time(k),
-                                                              obstacle));
-    if (robot)
-      graph.add(std::make_shared<planning::AvoidanceFactor<2>>(
-          k, person_model, robot, traj.time(k), params_.robot_epsilon_m, params_.robot_sigma));
+    solve(scene, obstacles, out, h, duration_s, horizon_s);
+    out.hypotheses.push_back(std::move(h));
   }
 
-  graph::Values values(traj.states);
-  out.solve = graph::solve_lm(graph, &values, params_.lm);
-  traj.states = values.vars();
+  const PredictedHypothesis& best = out.hypotheses.front();
+  out.goal_index = best.goal_index;
+  out.mode = best.goal_index >= 0 ? PersonPrediction::Mode::kGoal : PersonPrediction::Mode::kNoGoal;
+  if (best.goal_index >= 0) out.goal_m = best.goal_m;
+  out.trajectory = best.trajectory;
+  out.solve = best.solve;
+  out.path = best.path;
+  if (out.hypotheses.size() > 1) {
+    for (size_t k = 0; k < out.path.positions_m.size(); ++k) {
+      Vec2 mean = Vec2::Zero();
+      for (const PredictedHypothesis& h : out.hypotheses)
+        mean += h.probability * h.path.positions_m[k];
+      out.path.positions_m[k] = mean;
+    }
+    if (params_.keep_free) keep_in_free_space(out.path.positions_m, obstacles);
+  }
   return out;
 }
 
 Prediction GpPredictor::predict(const PredictionScene& scene, int horizon_steps) const {
+  Prediction out;
+  for (PersonForecast& f : forecast(scene, horizon_steps)) out.push_back(std::move(f.mean_m));
+  return out;
+}
+
+Forecast GpPredictor::forecast(const PredictionScene& scene, int horizon_steps) const {
   check(horizon_steps >= 0, name() + "::predict", "horizon_steps must be >= 0");
   const double horizon_s = horizon_steps * scene.dt_s;
-  Prediction out;
+  Forecast out;
   out.reserve(scene.people.size());
-  for (size_t i = 0; i < scene.people.size(); ++i) {
-    const PersonPrediction p = predict_person(scene, i, horizon_s);
+  const auto sample = [&](const auto& at) {
     std::vector<Vec2> future;
     future.reserve(horizon_steps);
-    for (int k = 1; k <= horizon_steps; ++k)
-      future.push_back(p.position_at(scene.t_now_s + k * scene.dt_s));
-    out.push_back(std::move(future));
+    for (int k = 1; k <= horizon_steps; ++k) future.push_back(at(scene.t_now_s + k * scene.dt_s));
+    return future;
+  };
+  for (size_t i = 0; i < scene.people.size(); ++i) {
+    const PersonPrediction p = predict_person(scene, i, horizon_s);
+    PersonForecast f;
+    f.mean_m = sample([&](double t) { return p.position_at(t); });
+    for (const PredictedHypothesis& h : p.hypotheses) {
+      f.hypotheses_m.push_back(sample([&](double t) { return h.path.at(t); }));
+      f.probabilities.push_back(h.probability);
+    }
+    if (p.hypotheses.empty()) {
+      f.hypotheses_m.push_back(f.mean_m);
+      f.probabilities.push_back(1.0);
+    }
+    out.push_back(std::move(f));
   }
   return out;
 }
