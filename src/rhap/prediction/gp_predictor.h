@@ -75,7 +75,7 @@ struct GpPredictorParams {
   GoalHypothesisParams hypotheses;  // λ = 4 /rad, ρ = p(none) = 0.7
   // ρ when scene.goals_discovered: places where people were slow are weaker evidence of where
   // people go than a list of destinations.
-  double discovered_none_prior = 0.85;
+  double discovered_none_prior = 0.9;
   IntentionParams intention;    // the paper's goal posterior (λ = 1, MAP kept when ≥ 0.3)
   bool blend = true;            // false: the most probable hypothesis alone (rhap-no-blend)
   int max_goal_hypotheses = 3;  // k: goals solved besides "none" (most probable first)
