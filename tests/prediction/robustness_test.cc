@@ -11,6 +11,7 @@
 #include "rhap/io/scene.h"
 #include "rhap/prediction/baselines.h"
 #include "rhap/prediction/causal_goals.h"
+#include "rhap/prediction/geodesic.h"
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/sim/arena.h"
 #include "rhap/sim/walker_dataset.h"
@@ -67,32 +68,37 @@ TEST(Robustness, EveryPredictionInTheSimulationScenariosStaysInFreeSpace) {
     ProtocolParams protocol = ProtocolParams::atlas_causal();
     protocol.resampling = Resampling::kLinear;
     const std::vector<PredictionProblem> problems = extract_problems(d.dataset, protocol, 20);
-    const GpPredictor rhap;
+    // The defaults, and the paper's method that the predictive planner runs.
+    const GpPredictor rhap, paper(GpPredictorParams::paper_oxford_ihm());
     const Vec2 lo = sdf.geometry().first_centre_m(), hi = sdf.geometry().last_centre_m();
-    for (PredictionProblem pb : problems) {
-      pb.scene.goals_m = goals;
-      pb.scene.obstacles = field;
-      for (size_t i = 0; i < pb.scene.people.size(); ++i) {
-        const PersonPrediction p = rhap.predict_person(pb.scene, i, 8.0);
-        const double d0 = field->distance(p.start_m, nullptr);
-        for (const SampledPath* path : {&p.path}) {
-          for (const Vec2& q : path->positions_m) {
-            ++positions;
-            EXPECT_GE(field->distance(q, nullptr), std::min(0.0, d0) - 1e-6)
-                << sc.name << " t " << pb.scene.t_now_s << " at " << q.transpose();
-            EXPECT_TRUE((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
-                << sc.name << " outside the map at " << q.transpose();
+    const auto paths = std::make_shared<GoalGeodesics>(field, sdf.geometry().min_corner_m(),
+                                                       sdf.geometry().max_corner_m());
+    for (const GpPredictor* predictor : {&rhap, &paper})
+      for (PredictionProblem pb : problems) {
+        pb.scene.goals_m = goals;
+        pb.scene.obstacles = field;
+        pb.scene.goal_paths = paths;
+        for (size_t i = 0; i < pb.scene.people.size(); ++i) {
+          const PersonPrediction p = predictor->predict_person(pb.scene, i, 8.0);
+          const double d0 = field->distance(p.start_m, nullptr);
+          for (const SampledPath* path : {&p.path}) {
+            for (const Vec2& q : path->positions_m) {
+              ++positions;
+              EXPECT_GE(field->distance(q, nullptr), std::min(0.0, d0) - 1e-6)
+                  << sc.name << " t " << pb.scene.t_now_s << " at " << q.transpose();
+              EXPECT_TRUE((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
+                  << sc.name << " outside the map at " << q.transpose();
+            }
           }
+          for (const PredictedHypothesis& h : p.hypotheses)
+            for (const Vec2& q : h.path.positions_m)
+              EXPECT_GE(field->distance(q, nullptr), std::min(0.0, d0) - 1e-6) << sc.name;
         }
-        for (const PredictedHypothesis& h : p.hypotheses)
-          for (const Vec2& q : h.path.positions_m)
-            EXPECT_GE(field->distance(q, nullptr), std::min(0.0, d0) - 1e-6) << sc.name;
       }
-    }
     ++scenarios;
   }
   EXPECT_EQ(scenarios, 5);
-  EXPECT_GT(positions, 10000);
+  EXPECT_GT(positions, 20000);
 }
 
 TEST(Robustness, AProblemsFutureCannotChangeItsPrediction) {
