@@ -131,7 +131,9 @@ TEST(Walkers, YieldLateWalkersBrakeForARobotInTheirWayAndNeverStepAside) {
       EXPECT_EQ(w.forced_yields, 0);
       EXPECT_LT(deviation, 1e-9);
     }
-    if (c.response == RobotResponse::kIgnore) EXPECT_LT(closest, 0.0);  // walks through it
+    if (c.response == RobotResponse::kIgnore) {
+      EXPECT_LT(closest, 0.0);  // walks through it
+    }
   }
   // The robot steps out of the way: the walker carries on; a second block is a second yield.
   WalkerParams p;

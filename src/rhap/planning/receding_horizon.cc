@@ -35,6 +35,11 @@ void RecedingHorizonParams::validate() const {
   check(candidate_threads >= 0, where, "candidate_threads must be >= 0 (0: the OpenMP setting)");
   check(std::isfinite(pass_margin_m) && pass_margin_m >= 0, where, "pass_margin_m must be >= 0");
   check(std::isfinite(comfort_clearance_m), where, "comfort_clearance_m must be finite");
+  check(std::isfinite(switch_clearance_m) && switch_clearance_m >= 0, where,
+        "switch_clearance_m must be >= 0");
+  check(
+      std::isfinite(switch_cost_fraction) && switch_cost_fraction >= 0 && switch_cost_fraction < 1,
+      where, "switch_cost_fraction must be in [0, 1)");
   evasion.validate();
 }
 
@@ -269,8 +274,8 @@ double RecedingHorizonPlanner::charge_ms(const PlanResult& r) const {
 
 int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& requests,
                                              const std::vector<Trajectory>& inits,
-                                             std::vector<PlanResult>* results,
-                                             CycleResult* out) const {
+                                             std::vector<PlanResult>* results, CycleResult* out,
+                                             bool incumbent) const {
   const int n = static_cast<int>(requests.size());
   results->assign(n, PlanResult{});
   Stopwatch sw;
@@ -304,6 +309,19 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
     if (best < 0 || room > best_room + 1e-9 ||
         (room >= best_room - 1e-9 && r.solve.final_cost < (*results)[best].solve.final_cost))
       best = c;
+  }
+  // Hysteresis: the incumbent (the shifted previous plan, candidate 0 of a warm re-plan) is only
+  // replaced by a clear gain, so prediction noise does not flip the side the robot passes on.
+  if (incumbent && best > 0 && (*results)[0].collision_free()) {
+    const double m = params_.comfort_clearance_m;
+    const PlanResult &a = (*results)[0], &b = (*results)[best];
+    const double room_a = std::min(a.check.min_clearance_m, m);
+    const double room_b = std::min(b.check.min_clearance_m, m);
+    const bool more_room = room_b > room_a + params_.switch_clearance_m;
+    const bool cheaper =
+        room_b >= room_a - 1e-9 &&
+        b.solve.final_cost < (1.0 - params_.switch_cost_fraction) * a.solve.final_cost;
+    if (!more_room && !cheaper) best = 0;
   }
   out->charged_ms += params_.budget_clock == BudgetClock::kModel ? charged : sw.elapsed_ms();
   return best;
@@ -356,9 +374,10 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
   const bool restart = failed_attempts_ > params_.max_failed_attempts || !has_trajectory_;
   std::vector<PlanRequest> requests;
   std::vector<Trajectory> inits;
-  goal_candidates(t_s, q, v, !restart && !evading_, &requests, &inits);
+  const bool warm = !restart && !evading_ && has_trajectory_;
+  goal_candidates(t_s, q, v, warm, &requests, &inits);
   std::vector<PlanResult> results;
-  const int best = solve_candidates(requests, inits, &results, &out);
+  const int best = solve_candidates(requests, inits, &results, &out, warm);
   out.budget_missed = out.charged_ms > params_.cycle_budget_ms;
   if (!results.empty()) out.last_plan = results[best >= 0 ? best : results.size() - 1];
   if (best >= 0 && !out.budget_missed) {

@@ -66,6 +66,11 @@ struct RecedingHorizonParams {
   // cheapest); without one, the largest clearance wins: plans that pass predicted people with
   // room to spare beat just-in-time ones, which an early prediction error turns into a block.
   double comfort_clearance_m = 0.2;
+  // The shifted previous plan is replaced by another candidate only with this much more of that
+  // clearance, or as much clearance at a cost lower by this fraction: prediction noise must not
+  // flip the side the robot passes a person on from one tick to the next.
+  double switch_clearance_m = 0.1;
+  double switch_cost_fraction = 0.2;
   EvasionParams evasion;
   void validate() const;
 };
@@ -141,9 +146,10 @@ class RecedingHorizonPlanner {
   void goal_candidates(double t_s, const VecX& q, const VecX& v, bool warm,
                        std::vector<PlanRequest>* requests, std::vector<Trajectory>* inits) const;
   // Optimises the candidates (in parallel); index of the cheapest collision-free one, or −1.
+  // incumbent: candidate 0 is the shifted previous plan (replaced only by a clear gain).
   int solve_candidates(const std::vector<PlanRequest>& requests,
                        const std::vector<Trajectory>& inits, std::vector<PlanResult>* results,
-                       CycleResult* out) const;
+                       CycleResult* out, bool incumbent = false) const;
   double charge_ms(const PlanResult& r) const;
   // Horizontal extent of the robot around its base at q.
   double footprint_radius_m(const VecX& q) const;
