@@ -49,17 +49,19 @@ PredictivePlanner::PredictivePlanner(std::shared_ptr<const robot::RobotModel> ro
       floor_(std::move(floor_field)),
       person_goals_(std::move(person_goals)),
       params_(std::move(params)),
-      field_(std::make_shared<distance::LazyCompositeField>(std::move(static_field),
+      field_(std::make_shared<distance::LazyCompositeField>(static_field,
                                                             params_.composite)),
       planner_(robot, field_, params_.planner),
       predictor_(params_.predictor) {
   params_.validate();
+  planner_.set_static_field(static_field);
   check(robot_ != nullptr, "PredictivePlanner", "robot is required");
 }
 
 void PredictivePlanner::update_map(std::shared_ptr<const distance::DistanceField3> static_field,
                                    std::shared_ptr<const distance::DistanceField2> floor_field) {
   check(floor_field != nullptr, "PredictivePlanner::update_map", "the floor field is null");
+  planner_.set_static_field(static_field);
   field_->set_static_field(std::move(static_field));
   floor_ = std::move(floor_field);
 }

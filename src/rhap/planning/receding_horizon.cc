@@ -267,6 +267,21 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
   }
 }
 
+bool RecedingHorizonPlanner::clear_of_static(const Trajectory& t, double t_s) const {
+  if (!static_) return true;
+  const double end = t.time(t.size() - 1);
+  const double step = t.dt_s / params_.check_per_interval;
+  VecX q, h, dist;
+  for (double time = t_s;; time += step) {
+    const double tt = std::min(time, end);
+    t.at(tt, &q);
+    sphere_hinges<3>(*robot_, *static_, tt, 0.0, q, &h, nullptr, &dist);
+    if (dist.minCoeff() < 0.0) return false;
+    if (tt >= end) break;
+  }
+  return true;
+}
+
 double RecedingHorizonPlanner::charge_ms(const PlanResult& r) const {
   if (params_.budget_clock == BudgetClock::kWall) return r.total_ms;
   return r.solve.iterations * r.trajectory.size() * params_.model_ms_per_state_iteration;
@@ -461,7 +476,7 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     bool escape = false;
     if (chosen < 0) {
       for (size_t c = 0; c < results.size(); ++c)
-        if (c_hold[c] > chosen_c) {
+        if (c_hold[c] > chosen_c && clear_of_static(results[c].trajectory, t_s)) {
           chosen = static_cast<int>(c);
           chosen_c = c_hold[c];
         }

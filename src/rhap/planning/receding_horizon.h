@@ -126,6 +126,11 @@ class RecedingHorizonPlanner {
   void set_moving_obstacles(std::vector<MovingObstacle> obstacles) {
     obstacles_ = std::move(obstacles);
   }
+  // Optional: the part of the field that never moves (walls, furniture). An escape (step 4) must
+  // keep clear of it: only people may be closer than planned.
+  void set_static_field(std::shared_ptr<const distance::DistanceField3> field) {
+    static_ = field ? std::make_shared<distance::StaticTimedField<3>>(std::move(field)) : nullptr;
+  }
   bool evading() const { return evading_; }
   int evasions() const { return evasions_; }
   const RecedingHorizonParams& params() const { return params_; }
@@ -151,6 +156,8 @@ class RecedingHorizonPlanner {
                        const std::vector<Trajectory>& inits, std::vector<PlanResult>* results,
                        CycleResult* out, bool incumbent = false) const;
   double charge_ms(const PlanResult& r) const;
+  // t is clear of the static field (set_static_field) from t_s on (true without one).
+  bool clear_of_static(const Trajectory& t, double t_s) const;
   // Horizontal extent of the robot around its base at q.
   double footprint_radius_m(const VecX& q) const;
   void adopt(const Trajectory& t);
@@ -166,6 +173,7 @@ class RecedingHorizonPlanner {
   std::vector<double> plan_costs_;  // obstacle cost of each support state when adopted
   BasePathGuess base_guess_;
   std::vector<MovingObstacle> obstacles_;
+  std::shared_ptr<const distance::TimedField3> static_;
   int failed_attempts_ = 0;
   int replans_ = 0, recoveries_ = 0, evasions_ = 0;
   bool evading_ = false;

@@ -52,9 +52,10 @@ struct EpisodeParams {
   int candidates = 4;             // re-plan initialisations (receding_horizon.h)
   int candidate_threads = 0;      // ... optimised on this many threads (0: OpenMP setting)
   // The person cylinder the planner keeps out of (distance/predicted_people.h): radius, and its
-  // growth with prediction time. Metrics and walkers use the walkers' own radius.
+  // growth with prediction time (the paper's growing volume; 0.1 m/s measured best of 0, 0.05,
+  // 0.1, 0.2: docs/results.md). Metrics and walkers use the walkers' own radius.
   double planning_person_radius_m = 0.3;
-  double radius_growth_mps = 0.0;
+  double radius_growth_mps = 0.1;
   // rhap: the predicted person keeps ε_r from the robot's current position (the paper's robot
   // factor). Off: people like the paper's participants do not step around the robot, and a
   // prediction that has them do so lets the planner stand in their way (docs/results.md).
