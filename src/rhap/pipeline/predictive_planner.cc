@@ -49,8 +49,7 @@ PredictivePlanner::PredictivePlanner(std::shared_ptr<const robot::RobotModel> ro
       floor_(std::move(floor_field)),
       person_goals_(std::move(person_goals)),
       params_(std::move(params)),
-      field_(std::make_shared<distance::LazyCompositeField>(static_field,
-                                                            params_.composite)),
+      field_(std::make_shared<distance::LazyCompositeField>(static_field, params_.composite)),
       planner_(robot, field_, params_.planner),
       predictor_(params_.predictor) {
   params_.validate();
