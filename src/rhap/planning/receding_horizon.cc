@@ -189,10 +189,6 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
     r.t0_s = t_s;
     return r;
   };
-  const auto states_for = [&](double T) {
-    return std::clamp(static_cast<int>(std::ceil(T / params_.support_dt_s - 1e-9)) + 1,
-                      params_.min_states, params_.max_states);
-  };
   const auto add = [&](const PlanRequest& r, Trajectory init) {
     if (static_cast<int>(inits->size()) >= K) return;
     init.states[0] << q, v;
@@ -282,6 +278,11 @@ bool RecedingHorizonPlanner::clear_of_static(const Trajectory& t, double t_s) co
   return true;
 }
 
+int RecedingHorizonPlanner::states_for(double total_time_s) const {
+  return std::clamp(static_cast<int>(std::ceil(total_time_s / params_.support_dt_s - 1e-9)) + 1,
+                    params_.min_states, params_.max_states);
+}
+
 double RecedingHorizonPlanner::charge_ms(const PlanResult& r) const {
   if (params_.budget_clock == BudgetClock::kWall) return r.total_ms;
   return r.solve.iterations * r.trajectory.size() * params_.model_ms_per_state_iteration;
@@ -348,6 +349,85 @@ void RecedingHorizonPlanner::adopt(const Trajectory& t) {
   plan_costs_.resize(trajectory_.size());
   for (int k = 0; k < trajectory_.size(); ++k)
     plan_costs_[k] = state_obstacle_cost(trajectory_.time(k), trajectory_.q(k));
+}
+
+bool RecedingHorizonPlanner::evade(double t_s, const VecX& q, const VecX& v, CycleResult* out) {
+  // Evade when standing still is unsafe: plan to the best-ranked safe waypoint; with none safe,
+  // escape along the plan that keeps the most clearance, if that beats holding still.
+  const EvasionParams& E = params_.evasion;
+  if (!E.enabled || robot_->base_type() != robot::BaseType::kPlanarSE2) return false;
+  const double hold_c =
+      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s);
+  if (hold_c >= E.threat_clearance_m) return false;  // standing still is safe: a stop
+  const VecX& vmax = robot_->limits().velocity_max;
+  const double speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
+  const std::vector<EvasionTarget> targets =
+      rank_evasion_targets(*robot_, *field_, t_s, q, speed, params_.evasion);
+  const MatX Qc = params_.planner.qc * MatX::Identity(q.size(), q.size());
+  std::vector<PlanRequest> requests;
+  std::vector<Trajectory> inits;
+  for (const EvasionTarget& w : targets) {
+    if (static_cast<int>(requests.size()) >= params_.evasion.max_tries) break;
+    PlanRequest r;
+    r.start_q = q;
+    r.start_v = v;
+    r.goal_q = w.q;
+    r.total_time_s = std::max(params_.min_time_s, w.arrive_s);
+    r.num_states = states_for(r.total_time_s);
+    r.t0_s = t_s;
+    Trajectory init =
+        straight_line(q, w.q, t_s, r.total_time_s, r.num_states, robot_->base_type(), Qc);
+    init.states[0] << q, v;
+    requests.push_back(r);
+    inits.push_back(std::move(init));
+  }
+  std::vector<PlanResult> results;
+  solve_candidates(requests, inits, &results, out);
+  // The first (best-ranked) waypoint whose plan is free and stays free while held there; else
+  // the plan with the most clearance when it has more than holding still.
+  int chosen = -1;
+  double chosen_c = -INFINITY;
+  std::vector<double> c_hold(results.size(), -INFINITY);
+  for (size_t c = 0; c < results.size(); ++c) {
+    const PlanResult& r = results[c];
+    if (r.trajectory.size() < 2 || r.status == PlanStatus::kSolverFailed) continue;
+    const double until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
+    const bool free = collision_free_from(r.trajectory, t_s, &c_hold[c], until);
+    if (free && r.collision_free()) {
+      chosen = static_cast<int>(c);
+      chosen_c = c_hold[c];
+      break;
+    }
+  }
+  bool escape = false;
+  if (chosen < 0) {
+    for (size_t c = 0; c < results.size(); ++c)
+      if (c_hold[c] > chosen_c && clear_of_static(results[c].trajectory, t_s)) {
+        chosen = static_cast<int>(c);
+        chosen_c = c_hold[c];
+      }
+    escape = chosen >= 0 && chosen_c > hold_c + E.escape_gain_m;
+    if (!escape) chosen = -1;
+  }
+  if (chosen >= 0) {
+    const size_t c = static_cast<size_t>(chosen);
+    const PlanResult& r = results[c];
+    const double hold_until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
+    if (!evading_) ++evasions_;
+    adopt(r.trajectory);
+    evading_ = true;
+    hold_until_s_ = hold_until;
+    out->action = CycleAction::kEvaded;
+    out->evading = true;
+    out->last_plan = r;
+    out->message = "no plan to the goal (" + out->message + "); " +
+                   (escape ? "escaping" : "evading") + " to (" +
+                   format_number(requests[c].goal_q[0]) + ", " +
+                   format_number(requests[c].goal_q[1]) + "), clearance " +
+                   format_number(chosen_c) + " m (holding still: " + format_number(hold_c) + " m)";
+    return true;
+  }
+  return false;
 }
 
 CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX& v) {
@@ -421,87 +501,7 @@ CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX&
     out.evading = evading_;
     return out;
   }
-  // Evade when standing still is unsafe: plan to the best-ranked safe waypoint; with none safe,
-  // escape along the plan that keeps the most clearance, if that beats holding still.
-  const EvasionParams& E = params_.evasion;
-  const double hold_c =
-      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s);
-  if (E.enabled && robot_->base_type() == robot::BaseType::kPlanarSE2 &&
-      hold_c < E.threat_clearance_m) {
-    const VecX& vmax = robot_->limits().velocity_max;
-    const double speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
-    const std::vector<EvasionTarget> targets =
-        rank_evasion_targets(*robot_, *field_, t_s, q, speed, params_.evasion);
-    const MatX Qc = params_.planner.qc * MatX::Identity(q.size(), q.size());
-    requests.clear();
-    inits.clear();
-    for (const EvasionTarget& w : targets) {
-      if (static_cast<int>(requests.size()) >= params_.evasion.max_tries) break;
-      PlanRequest r;
-      r.start_q = q;
-      r.start_v = v;
-      r.goal_q = w.q;
-      r.total_time_s = std::max(params_.min_time_s, w.arrive_s);
-      r.num_states =
-          std::clamp(static_cast<int>(std::ceil(r.total_time_s / params_.support_dt_s - 1e-9)) + 1,
-                     params_.min_states, params_.max_states);
-      r.t0_s = t_s;
-      Trajectory init =
-          straight_line(q, w.q, t_s, r.total_time_s, r.num_states, robot_->base_type(), Qc);
-      init.states[0] << q, v;
-      requests.push_back(r);
-      inits.push_back(std::move(init));
-    }
-    CycleResult ev;
-    solve_candidates(requests, inits, &results, &ev);
-    out.plan_ms += ev.plan_ms;
-    out.solves += ev.solves;
-    out.charged_ms += ev.charged_ms;
-    // The first (best-ranked) waypoint whose plan is free and stays free while held there; else
-    // the plan with the most clearance when it has more than holding still.
-    int chosen = -1;
-    double chosen_c = -INFINITY;
-    std::vector<double> c_hold(results.size(), -INFINITY);
-    for (size_t c = 0; c < results.size(); ++c) {
-      const PlanResult& r = results[c];
-      if (r.trajectory.size() < 2 || r.status == PlanStatus::kSolverFailed) continue;
-      const double until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
-      const bool free = collision_free_from(r.trajectory, t_s, &c_hold[c], until);
-      if (free && r.collision_free()) {
-        chosen = static_cast<int>(c);
-        chosen_c = c_hold[c];
-        break;
-      }
-    }
-    bool escape = false;
-    if (chosen < 0) {
-      for (size_t c = 0; c < results.size(); ++c)
-        if (c_hold[c] > chosen_c && clear_of_static(results[c].trajectory, t_s)) {
-          chosen = static_cast<int>(c);
-          chosen_c = c_hold[c];
-        }
-      escape = chosen >= 0 && chosen_c > hold_c + E.escape_gain_m;
-      if (!escape) chosen = -1;
-    }
-    if (chosen >= 0) {
-      const size_t c = static_cast<size_t>(chosen);
-      const PlanResult& r = results[c];
-      const double hold_until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
-      if (!evading_) ++evasions_;
-      adopt(r.trajectory);
-      evading_ = true;
-      hold_until_s_ = hold_until;
-      out.action = CycleAction::kEvaded;
-      out.evading = true;
-      out.last_plan = r;
-      out.message = "no plan to the goal (" + out.message + "); " +
-                    (escape ? "escaping" : "evading") + " to (" +
-                    format_number(requests[c].goal_q[0]) + ", " +
-                    format_number(requests[c].goal_q[1]) + "), clearance " +
-                    format_number(chosen_c) + " m (holding still: " + format_number(hold_c) + " m)";
-      return out;
-    }
-  }
+  if (evade(t_s, q, v, &out)) return out;
   has_trajectory_ = false;
   evading_ = false;
   out.action = CycleAction::kStopped;

@@ -156,6 +156,11 @@ class RecedingHorizonPlanner {
                        const std::vector<Trajectory>& inits, std::vector<PlanResult>* results,
                        CycleResult* out, bool incumbent = false) const;
   double charge_ms(const PlanResult& r) const;
+  // Support states of a plan of this duration (support_dt_s apart, within min/max_states).
+  int states_for(double total_time_s) const;
+  // Step 4: when standing still at q is unsafe, adopts an evasion (or escape) plan and fills
+  // *out; false when none was adopted (evasion off, standing still safe, nothing better).
+  bool evade(double t_s, const VecX& q, const VecX& v, CycleResult* out);
   // t is clear of the static field (set_static_field) from t_s on (true without one).
   bool clear_of_static(const Trajectory& t, double t_s) const;
   // Horizontal extent of the robot around its base at q.
