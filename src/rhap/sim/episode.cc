@@ -17,6 +17,7 @@
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/sim/perception_eval.h"
 #include "rhap/sim/rgbd_renderer.h"
+#include "rhap/sim/social_metrics.h"
 #include "rhap/sim/walkers.h"
 
 namespace rhap::sim {
@@ -55,29 +56,6 @@ distance::Predictions true_futures(const WalkerWorld& world, int steps, double d
       out.people[j].positions_m.push_back(future.walkers()[index[j]].position_m);
   }
   return out;
-}
-
-// Σ |Δ heading of motion| / path length over steps that moved (rad/m; 0 for no motion).
-double path_irregularity(const std::vector<Vec2>& path) {
-  double turn = 0.0, length = 0.0, last_heading = NAN;
-  for (size_t k = 1; k < path.size(); ++k) {
-    const Vec2 d = path[k] - path[k - 1];
-    if (d.norm() < 1e-4) continue;
-    const double heading = std::atan2(d.y(), d.x());
-    if (std::isfinite(last_heading)) turn += std::abs(gp::se2::wrap_angle(heading - last_heading));
-    last_heading = heading;
-    length += d.norm();
-  }
-  return length > 0.0 ? turn / length : 0.0;
-}
-
-// Mean ‖(p_{k+1} − 3p_k + 3p_{k−1} − p_{k−2}) / dt³‖ (m/s³).
-double mean_jerk(const std::vector<Vec2>& path, double dt_s) {
-  if (path.size() < 4) return 0.0;
-  double sum = 0.0;
-  for (size_t k = 2; k + 1 < path.size(); ++k)
-    sum += (path[k + 1] - 3.0 * path[k] + 3.0 * path[k - 1] - path[k - 2]).norm();
-  return sum / (static_cast<double>(path.size() - 3) * dt_s * dt_s * dt_s);
 }
 
 }  // namespace
@@ -243,9 +221,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   std::vector<int> future_ids;
   bool in_contact = false, evading = false;
   int last_candidate = -1;
-  std::vector<Vec2> base_path = {q.head<2>()};  // the base position at every control step
-  int person_steps = 0, zone_steps[3] = {0, 0, 0};
-  double person_distance_sum = 0.0;
+  SocialMetrics social(q.head<2>(), ep.control_dt_s);
   Vec2 robot_velocity = Vec2::Zero();  // base, world frame
   std::string last_action = "none", last_message;
   pipeline::CycleReport last;
@@ -384,16 +360,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
     if (contact && !in_contact) ++m.collisions;
     in_contact = contact;
-    if (std::isfinite(nearest_person)) {
-      ++person_steps;
-      person_distance_sum += nearest_person;
-      if (nearest_person < 0.45)
-        ++zone_steps[0];
-      else if (nearest_person < 1.2)
-        ++zone_steps[1];
-      else if (nearest_person < 3.6)
-        ++zone_steps[2];
-    }
+    social.observe(nearest_person);
 
     if (ep.record && t >= next_record - 1e-9) {
       next_record += ep.record_period_s;
@@ -453,7 +420,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
     m.path_length_m += (q_next.head<2>() - q.head<2>()).norm();
     robot_velocity = (q_next.head<2>() - q.head<2>()) / dt;
-    base_path.push_back(q_next.head<2>());
+    social.move(q_next.head<2>());
     v = body_velocity(q, q_next, dt);
     q = q_next;
     if (walkers) {
@@ -469,13 +436,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
   }
   // Social-navigation metrics over the run.
-  const int run_steps = static_cast<int>(base_path.size());
-  if (person_steps > 0) m.mean_person_distance_m = person_distance_sum / person_steps;
-  m.intimate_share = static_cast<double>(zone_steps[0]) / run_steps;
-  m.personal_share = static_cast<double>(zone_steps[1]) / run_steps;
-  m.social_share = static_cast<double>(zone_steps[2]) / run_steps;
-  m.path_irregularity_rad_per_m = path_irregularity(base_path);
-  m.jerk_mean_mps3 = mean_jerk(base_path, ep.control_dt_s);
+  social.finish(&m);
   if (walkers)
     for (const WalkerState& w : walkers->walkers()) m.forced_yields += w.forced_yields;
   if (!charged_ms.empty()) m.charged_median_ms = median(charged_ms);
