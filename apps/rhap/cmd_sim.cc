@@ -40,6 +40,7 @@ struct SimOptions {
   double yield_distance_m = 0.5;
   int candidates = 4;
   double radius_growth_mps = sim::EpisodeParams{}.radius_growth_mps;
+  double speed_prior_s = sim::EpisodeParams{}.speed_prior.full_history_s;
   double person_radius_m = sim::EpisodeParams{}.planning_person_radius_m;
   bool robot_factor = sim::EpisodeParams{}.predictor_robot_factor;
   std::string plot;
@@ -129,6 +130,8 @@ int run_sim(const SimOptions& o) {
         "must be > 0 m");
   check(std::isfinite(o.radius_growth_mps) && o.radius_growth_mps >= 0, "--radius-growth",
         "must be >= 0 m/s");
+  check(std::isfinite(o.speed_prior_s) && o.speed_prior_s >= 0, "--speed-prior",
+        "must be >= 0 s (0: off)");
   std::vector<RunSummary> rows;
   std::vector<RgbdSummary> rgbd_rows;
   std::vector<sim::EpisodeResult> recorded;
@@ -165,6 +168,7 @@ int run_sim(const SimOptions& o) {
       ep.yield_distance_m = o.yield_distance_m;
       ep.candidates = o.candidates;
       ep.radius_growth_mps = o.radius_growth_mps;
+      ep.speed_prior.full_history_s = o.speed_prior_s;
       ep.planning_person_radius_m = o.person_radius_m;
       ep.predictor_robot_factor = o.robot_factor;
       ep.sensing = task.sensing;
@@ -318,6 +322,10 @@ Command add_sim(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--radius-growth", o->radius_growth_mps,
                   "growth of the composited person radius per second of prediction time (m/s)")
+      ->capture_default_str();
+  app->add_option("--speed-prior", o->speed_prior_s,
+                  "rhap: a person seen for less than this (s) walks towards 1.3 m/s, the typical "
+                  "walking speed (0: off)")
       ->capture_default_str();
   app->add_option("--person-radius", o->person_radius_m,
                   "radius of the person cylinder the planner keeps out of (m; bodies are 0.3 m)")

@@ -38,6 +38,7 @@ expect 2 "unknown" -- "$rhap" sim --scenario change_of_places --method oracle
 expect 2 "seeds" -- "$rhap" sim --scenario change_of_places --seeds 0
 expect 2 "polite" -- "$rhap" sim --scenario change_of_places --people polite
 expect 2 "candidates" -- "$rhap" sim --scenario change_of_places --candidates 0
+expect 2 "speed-prior" -- "$rhap" sim --scenario change_of_places --speed-prior -1
 "$rhap" sim --scenario change_of_places --method rhap --seeds 1 --people give-way \
   --plot "$dir/outcome.png" >"$dir/gw.txt" 2>/dev/null
 check 'grep -q "people: give-way" "$dir/gw.txt" && [ -s "$dir/outcome.png" ]' \

@@ -199,6 +199,32 @@ TEST(GpPredictor, BadInputIsAnError) {
   EXPECT_THROW(GpPredictor().predict(nan, -1), Error);
 }
 
+TEST(GpPredictor, APersonWhoJustSetOffIsWalkedTowardsThePreferredSpeed) {
+  // Two samples 0.4 s apart at 0.6 m/s towards a goal 6 m ahead: still accelerating.
+  PredictionScene scene = one_person(ObservedTrack{1, {Vec2(-0.24, 0.0), Vec2(0.0, 0.0)}});
+  scene.goals_m = {Vec2(6.0, 0.0)};
+  GpPredictorParams params = paper();
+  const PersonPrediction off = GpPredictor(params).predict_person(scene, 0, 8.0);
+  params.speed_prior = SpeedPriorParams{};
+  const PersonPrediction on = GpPredictor(params).predict_person(scene, 0, 8.0);
+  ASSERT_EQ(off.mode, PersonPrediction::Mode::kGoal);
+  ASSERT_EQ(on.mode, PersonPrediction::Mode::kGoal);
+  EXPECT_NEAR(off.trajectory.duration_s(), 6.0 / 0.6, 1e-6);
+  const double s = prior_adjusted_speed(0.6, 0.4, params.speed_prior);  // 0.75·1.3 + 0.25·0.6
+  EXPECT_NEAR(s, 1.125, 1e-12);
+  EXPECT_NEAR(on.trajectory.duration_s(), 6.0 / s, 1e-6);
+  EXPECT_NEAR(on.velocity_mps.x(), s, 1e-9);
+  // A full 3.2 s history is not changed, and a standing person stays standing.
+  PredictionScene full = one_person(walking(Vec2(0, 0), Vec2(0.6, 0.0)));
+  full.goals_m = scene.goals_m;
+  EXPECT_NEAR(GpPredictor(params).predict_person(full, 0, 8.0).trajectory.duration_s(),
+              GpPredictor(paper()).predict_person(full, 0, 8.0).trajectory.duration_s(), 1e-9);
+  PredictionScene still = one_person(ObservedTrack{1, {Vec2(0.0, 0.0), Vec2(0.01, 0.0)}});
+  still.goals_m = scene.goals_m;
+  EXPECT_EQ(GpPredictor(params).predict_person(still, 0, 8.0).mode,
+            PersonPrediction::Mode::kStationary);
+}
+
 TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().qc, 0.2);
   EXPECT_EQ(GpPredictorParams::paper_thor().qc, 0.05);
@@ -209,6 +235,8 @@ TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(p.robot_sigma, p.obstacle_sigma);
   EXPECT_EQ(p.lm.lambda_initial, 0.01);
   EXPECT_EQ(p.intention.lambda_per_rad, 1.0);
+  EXPECT_EQ(p.speed_prior.full_history_s, 1.6);
+  EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().speed_prior.full_history_s, 0.0);
 }
 
 }  // namespace

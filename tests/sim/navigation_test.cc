@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/occupancy.h"
@@ -22,9 +25,26 @@ TEST(Navigation, OpenFloorDistanceIsNearlyEuclidean) {
     const double euclid = (p - Vec2(5.0, 2.0)).norm();
     EXPECT_GE(nav.distance_m(p), euclid - 1e-6);
     EXPECT_LT(nav.distance_m(p), euclid * 1.09);  // 8-connected metric: within 8.2 %
-    // Steering follows 8-connected descent: within ~35° of the straight line.
-    EXPECT_GT(nav.direction(p).dot((Vec2(5, 2) - p).normalized()), 0.8);
+    // Steering heads straight for a goal in sight (not along the 8-connected descent, which
+    // runs diagonally first): within 1°.
+    EXPECT_GT(nav.direction(p).dot((Vec2(5, 2) - p).normalized()), std::cos(M_PI / 180.0));
   }
+}
+
+TEST(Navigation, AWalkerOnOpenFloorWalksAStraightLine) {
+  // 4.0 m along x and 1.5 m along y: the descent alone would walk 45° for 1.5 m first.
+  const Vec2 start(0.5, 0.25), goal(4.5, 1.75);
+  const NavigationField nav(floor_with_wall(false), goal);
+  const Vec2 line = (goal - start).normalized();
+  Vec2 q = start;
+  double worst = 0.0;
+  for (int i = 0; i < 1000 && (q - goal).norm() > 0.05; ++i) {
+    q += 0.01 * nav.direction(q);
+    const Vec2 off = (q - start) - (q - start).dot(line) * line;
+    worst = std::max(worst, off.norm());
+  }
+  EXPECT_LT((q - goal).norm(), 0.05);
+  EXPECT_LT(worst, 0.02);
 }
 
 TEST(Navigation, GoesAroundTheWallNotThroughIt) {

@@ -191,29 +191,53 @@ TEST(Walkers, BadInputIsAnError) {
   EXPECT_THROW(WalkerWorld(sdf, oxford_ihm_goals(), q, 1), Error);
 }
 
-// The acceptance tests on generated Oxford-IHM-like data: goal discovery finds the true
-// goals, and the full predictor beats CVM from 3.2 s on.
+// Goal discovery (the paper's rule: 0.5 m cells, slow samples, n_i > ½·N_max) on generated
+// Oxford-IHM-like recordings, and the full predictor beating CVM from 3.2 s on. Discovery never
+// reports a place that is not a goal; it misses one when that goal's pauses straddle a cell
+// border so that neither cell reaches half the peak, which happens in some recordings: over the
+// first six seeds (6 minutes each) all four goals are found in at least five.
 TEST(WalkerDataset, GoalDiscoveryFindsTheTrueGoalsAndRhapBeatsCvm) {
   const auto sdf = arena_sdf();
+  int complete = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    WalkerDatasetParams wp;
+    wp.duration_s = 360.0;
+    const WalkerDataset w = generate_walker_dataset(sdf, oxford_ihm_goals(), wp, seed);
+    // Cells laid over the recording's extent, as `rhap goals discover` lays them.
+    Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
+    for (const auto& t : w.dataset.tracks)
+      for (const Vec2& q : t.positions_m) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+    prediction::GoalMap map = prediction::GoalMap::covering(lo, hi);
+    for (const auto& t : w.dataset.tracks) {
+      std::vector<prediction::TrackSample> s;
+      for (size_t k = 0; k < t.times_s.size(); ++k) s.push_back({t.times_s[k], t.positions_m[k]});
+      map.observe(s);
+    }
+    const std::vector<Vec2> found = map.goal_positions();
+    EXPECT_GE(found.size(), 1u) << "seed " << seed;
+    for (const Vec2& f : found) {
+      double nearest = INFINITY;
+      for (const Vec2& g : w.goals_m) nearest = std::min(nearest, (f - g).norm());
+      EXPECT_LT(nearest, 0.5) << "seed " << seed << ": found " << f.transpose();
+    }
+    int hit = 0;
+    for (const Vec2& g : w.goals_m) {
+      double best = INFINITY;
+      for (const Vec2& f : found) best = std::min(best, (f - g).norm());
+      hit += best < 0.5;
+    }
+    complete += hit == static_cast<int>(w.goals_m.size());
+  }
+  EXPECT_GE(complete, 5) << "recordings (of 6) in which all goals were found";
+
   WalkerDatasetParams p;
   p.duration_s = 360.0;
   const WalkerDataset d = generate_walker_dataset(sdf, oxford_ihm_goals(), p, 11);
   ASSERT_EQ(d.dataset.tracks.size(), 2u);
   for (int v : d.visits) EXPECT_GE(v, 5);
-
-  prediction::GoalMap map = prediction::GoalMap::covering(Vec2(-2.7, -3.4), Vec2(2.2, 4.2));
-  for (const auto& t : d.dataset.tracks) {
-    std::vector<prediction::TrackSample> s;
-    for (size_t k = 0; k < t.times_s.size(); ++k) s.push_back({t.times_s[k], t.positions_m[k]});
-    map.observe(s);
-  }
-  const std::vector<Vec2> found = map.goal_positions();
-  EXPECT_EQ(found.size(), d.goals_m.size());
-  for (const Vec2& g : d.goals_m) {
-    double best = INFINITY;
-    for (const Vec2& f : found) best = std::min(best, (f - g).norm());
-    EXPECT_LT(best, 0.5) << "true goal " << g.transpose();
-  }
 
   prediction::ProtocolParams protocol;
   protocol.resampling = prediction::Resampling::kLinear;

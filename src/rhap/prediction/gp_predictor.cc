@@ -75,6 +75,7 @@ GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   p.blend = false;
   p.max_goal_hypotheses = 1;
   p.speed_steps = 1;
+  p.speed_prior.full_history_s = 0.0;
   return p;
 }
 
@@ -122,6 +123,7 @@ void GpPredictorParams::validate() const {
   check(std::isfinite(discovered_none_prior) && discovered_none_prior >= 0.0 &&
             discovered_none_prior <= 1.0,
         where, "discovered_none_prior must be in [0, 1]");
+  speed_prior.validate(where);
   lm.validate();
 }
 
@@ -261,6 +263,14 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
     const int ms = std::min<int>(params_.speed_steps, static_cast<int>(x.size()) - 1);
     for (int j = 0; j < ms; ++j) mean_speed += (x[x.size() - 1 - j] - x[x.size() - 2 - j]).norm();
     mean_speed /= ms * scene.dt_s;
+    // A person still setting off walks on faster than observed (speed_prior.h); a standing one
+    // stays standing.
+    const double v = out.velocity_mps.norm();
+    const double history_s = static_cast<double>(x.size() - 1) * scene.dt_s;
+    if (v >= params_.min_speed_mps && history_s < params_.speed_prior.full_history_s) {
+      mean_speed = prior_adjusted_speed(mean_speed, history_s, params_.speed_prior);
+      out.velocity_mps *= mean_speed / v;  // v_now keeps its direction, walks at ŝ
+    }
   }
   const double speed = out.velocity_mps.norm();
   if (x.size() < 2 || speed < params_.min_speed_mps || horizon_s == 0.0) {

@@ -7,7 +7,8 @@
 //   f_gp:    constant-velocity prior with Qc·I₂;  f_obs: h = max(0, ε − d(p_k)) / σ_obs on the 2-D
 //            field (plus GP-interpolated states between supports);  f_robot: h = max(0, ε_r −
 //            ‖p_k − r(t_k)‖) / σ_r against the robot's position at the state's time.
-// Duration T = ‖ĝ − p_now‖ / s̄ (s̄: the mean observed speed over the last speed_steps steps); the
+// Duration T = ‖ĝ − p_now‖ / s̄ (s̄: the mean observed speed over the last speed_steps steps,
+// raised towards a preferred walking speed while the history is short, speed_prior.h); the
 // person stays at ĝ after T. The "none of these goals" hypothesis spans the horizon with no goal
 // factor: constant velocity bent only by obstacles and the robot.
 //
@@ -39,6 +40,7 @@
 #include "rhap/prediction/goal_hypotheses.h"
 #include "rhap/prediction/intention.h"
 #include "rhap/prediction/scene.h"
+#include "rhap/prediction/speed_prior.h"
 
 namespace rhap::prediction {
 
@@ -62,8 +64,12 @@ struct GpPredictorParams {
   int velocity_steps = 1;            // v_now = mean step velocity over the last this many steps
   int speed_steps = 4;               // s̄ = mean step speed over the last this many steps
   double min_speed_mps = 0.1;        // slower: the person is predicted to stand still
-  double arrival_radius_m = 0.5;     // goals this close to the person are not candidates
-  double max_duration_s = 60.0;      // T is capped here (a very slow walker towards a far goal)
+  // A history shorter than speed_prior.full_history_s walks the person at ŝ, s̄ raised towards the
+  // preferred speed (speed_prior.h), and v_now keeps its direction at speed ŝ: someone who just
+  // appeared or set off is still accelerating.
+  SpeedPriorParams speed_prior;   // s_pref = 1.3 m/s, full from 1.6 s of history
+  double arrival_radius_m = 0.5;  // goals this close to the person are not candidates
+  double max_duration_s = 60.0;   // T is capped here (a very slow walker towards a far goal)
   // The MAP goal is refused (no goal factor) when the person's mean bearing to it, |δθ̄|, exceeds
   // this: nobody walks to a goal they are not facing (π = never refuse).
   double max_goal_bearing_rad = M_PI;
@@ -88,8 +94,8 @@ struct GpPredictorParams {
   graph::LmParams lm;      // λ₀ = 0.01 (paper)
   GpPredictorParams();
   // The paper's method and values with Qc = 0.2 (Oxford-IHM) / 0.05 (THÖR): its softmax
-  // intention, one hypothesis (the MAP goal when its posterior is ≥ 0.3), no blend; the paths
-  // are still kept out of obstacles.
+  // intention, one hypothesis (the MAP goal when its posterior is ≥ 0.3), no blend, no speed
+  // prior; the paths are still kept out of obstacles.
   static GpPredictorParams paper_oxford_ihm();
   static GpPredictorParams paper_thor();
   // Throws rhap::Error naming the field.

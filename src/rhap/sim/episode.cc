@@ -151,6 +151,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   pp.composite.person.radius_m = ep.planning_person_radius_m;
   pp.composite.radius_growth_mps = ep.radius_growth_mps;
   pp.predictor.use_robot = ep.predictor_robot_factor;
+  pp.predictor.speed_prior = ep.speed_prior;
   pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
   try {
     pipe.set_goal(sc.goal_q);

@@ -60,6 +60,9 @@ struct EpisodeParams {
   // factor). Off: people like the paper's participants do not step around the robot, and a
   // prediction that has them do so lets the planner stand in their way (docs/results.md).
   bool predictor_robot_factor = false;
+  // rhap: people come into view already setting off; until their history shows their own speed
+  // they walk towards 1.3 m/s (prediction/speed_prior.h; the paper's preset has none).
+  prediction::SpeedPriorParams speed_prior;
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay

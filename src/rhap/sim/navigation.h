@@ -8,7 +8,9 @@
 // their clearance but a walker pushed close to an obstacle still has a way out. Obstacle cells
 // and cells not connected to the goal are +inf.
 // A walker at p heads for the farthest cell, up to lookahead_m down the steepest descent of D from
-// p's cell, that it can see without passing an obstacle: corners are cut smoothly, never through.
+// p's cell, that it can see without passing an obstacle: corners are cut smoothly, never through,
+// and on open floor the walker goes straight to its goal (the 8-connected descent alone runs
+// diagonally first and straight after, a grid artefact nobody walks).
 #include <memory>
 #include <vector>
 
@@ -19,7 +21,7 @@ namespace rhap::sim {
 
 struct NavigationParams {
   double clearance_m = 0.35;          // a cell is walkable when its SDF is at least this
-  double lookahead_m = 0.6;           // how far down the descent the steering target lies
+  double lookahead_m = 10.0;          // how far down the descent the steering target lies
   double approach_radius_m = 0.8;     // near the goal ...
   double approach_clearance_m = 0.1;  // ... cells this far from obstacles are walkable too
   double band_penalty = 20.0;         // extra cost factor at an obstacle's surface
