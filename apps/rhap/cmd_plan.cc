@@ -1,11 +1,13 @@
 // rhap plan --scene SCENE.yaml --robot hsr|point|planar3|URDF [--start "…"] [--goal "…"]
 //           [--time S] [--states N] [--preset …] [--csv OUT.csv] [--png OUT.png] [--json]
 // One GPMP2 solve on a scene's signed distance field, then a dense collision and velocity check.
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "rhap/core/error.h"
@@ -22,8 +24,8 @@ namespace {
 
 struct PlanOptions {
   std::string scene, robot, spheres, start, goal, preset = "default", csv, png;
-  double time_s = 0.0;
-  int states = 0;
+  std::optional<double> time_s;  // --time (unset: the scene's total_time_s)
+  std::optional<int> states;     // --states (unset: the scene's, else 20)
   bool json = false;
 };
 
@@ -120,9 +122,14 @@ int run_plan(const PlanOptions& o) {
   check(!o.goal.empty() || scene.goal, o.scene, "no goal configuration; pass --goal");
   r.start_q = o.start.empty() ? *scene.start : parse_vector(o.start, "--start");
   r.goal_q = o.goal.empty() ? *scene.goal : parse_vector(o.goal, "--goal");
-  check(o.time_s > 0 || scene.total_time_s, o.scene, "no total_time_s; pass --time");
-  r.total_time_s = o.time_s > 0 ? o.time_s : *scene.total_time_s;
-  r.num_states = o.states > 0 ? o.states : (scene.states ? *scene.states : 20);
+  // A given --time / --states is used or refused, never replaced by a default.
+  if (o.time_s)
+    check(std::isfinite(*o.time_s) && *o.time_s > 0, "--time",
+          "is " + format_number(*o.time_s) + "; it must be a finite number of seconds > 0");
+  if (o.states) check(*o.states >= 2, "--states", "must be >= 2 (start and goal)");
+  check(o.time_s || scene.total_time_s, o.scene, "no total_time_s; pass --time");
+  r.total_time_s = o.time_s ? *o.time_s : *scene.total_time_s;
+  r.num_states = o.states ? *o.states : (scene.states ? *scene.states : 20);
   grid::Grid<float, 2> floor_sdf;
   const bool planar = robot->workspace_dim() == 2;
   check(!planar || scene.dimensions == 2, o.scene,
@@ -177,8 +184,12 @@ Command add_plan(CLI::App& root) {
   app->add_option("--start", o->start,
                   "start configuration, e.g. \"0.5, 0.5\" (default: the scene's)");
   app->add_option("--goal", o->goal, "goal configuration (default: the scene's)");
-  app->add_option("--time", o->time_s, "total time in s (default: the scene's total_time_s)");
-  app->add_option("--states", o->states, "support states including start and goal (default 20)");
+  app->add_option_function<double>(
+      "--time", [o](double v) { o->time_s = v; },
+      "total time in s (default: the scene's total_time_s)");
+  app->add_option_function<int>(
+      "--states", [o](int v) { o->states = v; },
+      "support states including start and goal (default: the scene's, else 20)");
   app->add_option("--preset", o->preset, "planner settings: default, original, rhap, point2d")
       ->default_val("default");
   app->add_option("--csv", o->csv, "write the support states to this CSV");

@@ -12,6 +12,7 @@
 
 #include "bar_plot.h"
 #include "commands.h"
+#include "output_path.h"
 #include "replay_html.h"
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
@@ -132,6 +133,11 @@ int run_sim(const SimOptions& o) {
         "must be >= 0 m/s");
   check(std::isfinite(o.speed_prior_s) && o.speed_prior_s >= 0, "--speed-prior",
         "must be >= 0 s (0: off)");
+  check(o.jobs >= 0, "--jobs", "must be >= 0 (0: all cores)");
+  check(o.detect_every >= 1, "--detect-every", "must be >= 1");
+  check(std::isfinite(o.camera_hz) && o.camera_hz > 0, "--camera-hz", "must be > 0");
+  check_output_folder(o.html, "--html");
+  check_output_folder(o.plot, "--plot");
   std::vector<RunSummary> rows;
   std::vector<RgbdSummary> rgbd_rows;
   std::vector<sim::EpisodeResult> recorded;

@@ -43,6 +43,12 @@ TEST(GridGeometry, RejectsBadSizes) {
   EXPECT_THROW(GridGeometry3::make(Vec3i(1, 1, 1), Vec3::Zero(), std::nan("")), Error);
   EXPECT_THROW(GridGeometry3::make(Vec3i(1, 1, 1), Vec3::Zero(), INFINITY), Error);
   EXPECT_THROW(GridGeometry3::make(Vec3i(1, 1, 1), Vec3(NAN, 0, 0), 0.1), Error);
+  // Voxel counts that wrap to 0 or below in 64 bits (2^32 · 2^32, 2^21 · 2^21 · 2^22).
+  EXPECT_THROW(GridGeometry2::make(Vec2i(int64_t{1} << 32, int64_t{1} << 32), Vec2::Zero(), 0.1),
+               Error);
+  EXPECT_THROW(GridGeometry3::make(Vec3i(int64_t{1} << 21, int64_t{1} << 21, int64_t{1} << 22),
+                                   Vec3::Zero(), 0.1),
+               Error);
   try {
     GridGeometry2::make(Vec2i(4, -2), Vec2::Zero(), 0.1, "map.yaml");
     FAIL();

@@ -36,6 +36,17 @@ expect 2 "" -- "$rhap" edt
 expect 2 "" -- "$rhap" nosuchcommand
 # And the good path works, including --help on every command.
 "$rhap" edt "$dir/ok2d.npy" "$dir/o.npy" || { echo "FAIL: good edt"; fail=1; }
+# rhap plan: a given --states / --time is used or refused, never replaced by a default.
+scene="${2:-.}/examples/scenes/point2d_boxes.yaml"
+for bad in "--states 0" "--states -5"; do
+  expect 2 "states" -- "$rhap" plan --scene "$scene" $bad
+done
+for bad in "--time 0" "--time -5" "--time nan"; do
+  expect 2 "time" -- "$rhap" plan --scene "$scene" $bad
+done
+# A scene whose voxel count wraps in 64 bits is refused (it used to crash in mark_box).
+printf 'dimensions: 2\nsize: [4294967296, 4294967296]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\nboxes:\n  - {min: [0, 0], max: [1, 1]}\n' > "$dir/huge.yaml"
+expect 2 "voxels" -- "$rhap" plan --scene "$dir/huge.yaml" --robot point --start "0.5, 0.5" --goal "0.6, 0.6" --time 5
 for c in edt field demo "bench distance"; do
   $rhap $c --help > /dev/null || { echo "FAIL: rhap $c --help"; fail=1; }
 done

@@ -39,6 +39,12 @@ expect 2 "seeds" -- "$rhap" sim --scenario change_of_places --seeds 0
 expect 2 "polite" -- "$rhap" sim --scenario change_of_places --people polite
 expect 2 "candidates" -- "$rhap" sim --scenario change_of_places --candidates 0
 expect 2 "speed-prior" -- "$rhap" sim --scenario change_of_places --speed-prior -1
+# Refused before any run starts (--all --seeds 20 would take minutes).
+expect 2 "jobs" -- "$rhap" sim --all --seeds 20 --jobs -4
+expect 2 "detect-every" -- "$rhap" sim --all --seeds 20 --sensing rgbd --detect-every 0
+expect 2 "camera-hz" -- "$rhap" sim --all --seeds 20 --sensing rgbd --camera-hz 0
+expect 2 "does not exist" -- "$rhap" sim --all --seeds 20 --html /no/such/folder/replay.html
+expect 2 "plot" -- "$rhap" sim --all --seeds 20 --plot /no/such/folder/outcome.png
 "$rhap" sim --scenario change_of_places --method rhap --seeds 1 --people give-way \
   --plot "$dir/outcome.png" >"$dir/gw.txt" 2>/dev/null
 check 'grep -q "people: give-way" "$dir/gw.txt" && [ -s "$dir/outcome.png" ]' \

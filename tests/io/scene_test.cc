@@ -72,6 +72,14 @@ TEST(Scene, RejectsUnknownKeysAndBadValues) {
   expect_error("dimensions: 2\nsize: [10, 10]\nvoxel_size_m: -1\norigin_m: [0, 0]\n", "voxel");
   expect_error("dimensions: 2\nsize: [10, 10]\norigin_m: [0, 0]\n", "voxel_size_m");
   expect_error(ok + "states: 1\n", "states");
+  // A voxel count that wraps in 64 bits is refused, not allocated as an empty grid.
+  expect_error(
+      "dimensions: 2\nsize: [4294967296, 4294967296]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\n"
+      "boxes:\n  - {min: [0, 0], max: [1, 1]}\n",
+      "voxels");
+  expect_error(
+      "dimensions: 3\nsize: [2097152, 2097152, 4194304]\nvoxel_size_m: 0.1\norigin_m: [0, 0, 0]\n",
+      "voxels");
   expect_error("dimensions: [2\n", "malformed");
   EXPECT_THROW(read_scene("/no/such/scene.yaml"), Error);
 }

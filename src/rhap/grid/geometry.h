@@ -22,7 +22,8 @@ struct GridGeometry {
   // Same with one isotropic voxel size.
   static GridGeometry make(const Veci<D>& size, const Vec<D>& origin_m, double voxel_size_m,
                            const std::string& where = "grid geometry");
-  // Throws rhap::Error if any size < 1 or any voxel size is non-finite or <= 0.
+  // Throws rhap::Error if any size < 1, the voxel count overflows 64 bits, or any voxel size is
+  // non-finite or <= 0.
   void validate(const std::string& where) const;
 
   int64_t count() const { return size.prod(); }
