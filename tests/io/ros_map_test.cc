@@ -402,6 +402,12 @@ TEST_F(RosMapTest, PgmErrors) {
   expect_pgm_error("P5\n2 2\n255", {q, "truncated PGM pixel block", "found 0"});
   expect_pgm_error("P2\n2 2\n255\n1 2 3\n",
                    {q, "truncated PGM pixel block", "4 samples", "found 3"});
+  // A header promising 40000 x 40000 pixels over 10 data bytes is refused before 3.2 GB are
+  // allocated for them.
+  expect_pgm_error("P5\n40000 40000\n255\n0123456789",
+                   {q, "truncated PGM pixel block", "1600000000 bytes", "found 10"});
+  expect_pgm_error("P2\n40000 40000\n255\n1 2 3 4 5\n",
+                   {q, "truncated PGM pixel block", "need at least 3199999999 bytes"});
   expect_pgm_error("P2\n2 2\n255\n1 2 x 4\n", {q, "sample 2", "'x'"});
   expect_pgm_error("P2\n2 2\n15\n1 2 16 4\n", {q, "row 1, column 0", "16", "maxval 15"});
   expect_pgm_error("P5 2 1 100\n\x01\x65", {q, "row 0, column 1", "101", "maxval 100"});

@@ -232,6 +232,35 @@ TEST(Windows, CompletenessRules) {
   EXPECT_TRUE(extract_problems(Dataset{}, p).empty());
 }
 
+TEST(Windows, EmptyStretchesAreCountedNotWalked) {
+  // Two people 40 steps apart with nobody in between, then one sample at t = 1e12 s: the empty
+  // windows are counted (dropped for too few people) as one window at a time would count them,
+  // and the far sample costs nothing (2.5e11 windows at 0.4 s steps used to be walked one by one).
+  const ProtocolParams p = unit_params();  // 3 observed + 2 future steps
+  Dataset d;
+  d.tracks.push_back(line_track(1, range_s(0, 9, 1), 1.0, 0.0));    // steps 0..9: windows 0..5
+  d.tracks.push_back(line_track(2, range_s(50, 59, 1), 1.0, 5.0));  // steps 50..59: 50..55
+  ExtractionStats stats;
+  std::vector<PredictionProblem> pr = extract_problems(d, p, &stats);
+  ASSERT_EQ(pr.size(), 12u);
+  EXPECT_EQ(pr[6].first_step, 50);
+  EXPECT_EQ(stats.windows, 56);  // s = 0 … 55
+  // Windows 6 … 7 see person 1 with no full future; 8 … 9 see them only partly; 10 … 47 see nobody;
+  // 48 … 49 see person 2 only partly.
+  EXPECT_EQ(stats.dropped_too_few_people, 38);
+  EXPECT_EQ(stats.dropped_partial_observation + stats.dropped_incomplete_future, 6);
+  EXPECT_EQ(stats.windows, static_cast<int64_t>(pr.size()) + stats.dropped_too_few_people +
+                               stats.dropped_partial_observation + stats.dropped_incomplete_future);
+
+  Dataset far = d;
+  far.tracks.push_back(line_track(3, {1e12}, 1.0, 9.0));
+  ExtractionStats far_stats;
+  const std::vector<PredictionProblem> far_pr = extract_problems(far, p, &far_stats);
+  ASSERT_EQ(far_pr.size(), pr.size());
+  for (size_t i = 0; i < pr.size(); ++i) EXPECT_EQ(far_pr[i].first_step, pr[i].first_step);
+  EXPECT_GT(far_stats.windows, int64_t{999'999'999'990});
+}
+
 TEST(Windows, PerAgentCompletenessKeepsWindowsAndMarksContextPeople) {
   ProtocolParams p = unit_params();
   p.completeness = Completeness::kAgent;

@@ -154,6 +154,22 @@ TEST(UrdfRobot, UrdfErrorsNameTheFileAndTheProblem) {
         type + "'><parent link='a'/><child link='b'/></joint></robot>";
     expect_error(urdf, "spheres: []\n", {"robot.urdf", "joint 'j'", "unsupported joint type"});
   }
+  // A fixed joint from the tool back to link1 closes a loop (urdfdom accepts it): refused, not
+  // walked forever.
+  const std::string loop =
+      "<robot name='x'><link name='base'/><link name='link1'/><link name='tool'/>"
+      "<joint name='j1' type='continuous'><parent link='base'/><child link='link1'/>"
+      "<axis xyz='0 0 1'/></joint>"
+      "<joint name='jt' type='fixed'><parent link='link1'/><child link='tool'/></joint>"
+      "<joint name='back' type='fixed'><parent link='tool'/><child link='link1'/></joint>"
+      "</robot>";
+  try {
+    UrdfRobot::parse(loop, "spheres: []\n", "robot.urdf", "spheres.yaml");
+    ADD_FAILURE() << "no error for a kinematic loop";
+  } catch (const Error& e) {
+    // urdfdom itself may refuse it; either way a clear error, never a hang.
+    EXPECT_NE(std::string(e.what()).find("robot.urdf"), std::string::npos) << e.what();
+  }
   try {
     UrdfRobot::load("/nonexistent/robot.urdf", example_path("hsr_like_spheres.yaml"));
     ADD_FAILURE() << "no error for a missing file";

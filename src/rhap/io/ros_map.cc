@@ -185,7 +185,6 @@ GrayImage read_pgm(const std::string& path) {
   check_allocation(n, sizeof(uint16_t),
                    path + ": PGM image of " + std::to_string(img.width) + "x" +
                        std::to_string(img.height) + " pixels");
-  img.samples.resize(static_cast<size_t>(n));
   auto check_sample = [&](uint64_t i, uint32_t v) {
     if (v > static_cast<uint32_t>(img.maxval)) {
       throw Error(path + ": PGM pixel at row " + std::to_string(i / img.width) + ", column " +
@@ -210,6 +209,7 @@ GrayImage read_pgm(const std::string& path) {
                   " byte(s) need " + std::to_string(expected) + " bytes, found " +
                   std::to_string(actual));
     }
+    img.samples.resize(static_cast<size_t>(n));  // only once the file holds them all
     const auto* raster = reinterpret_cast<const unsigned char*>(data.data() + p);
     for (uint64_t i = 0; i < n; ++i) {
       const uint32_t v =
@@ -218,6 +218,15 @@ GrayImage read_pgm(const std::string& path) {
       img.samples[i] = static_cast<uint16_t>(v);
     }
   } else {
+    // Every ascii sample takes a digit and a separator: a header promising more than the file
+    // can hold is refused before the image is allocated.
+    const uint64_t left = data.size() > tok.pos() ? data.size() - tok.pos() : 0;
+    if (left + 1 < 2 * n) {
+      throw Error(path + ": truncated PGM pixel block: " + std::to_string(img.width) + "x" +
+                  std::to_string(img.height) + " samples need at least " +
+                  std::to_string(2 * n - 1) + " bytes, found " + std::to_string(left));
+    }
+    img.samples.resize(static_cast<size_t>(n));
     for (uint64_t i = 0; i < n; ++i) {
       const std::string t = tok.next();
       if (t.empty()) {

@@ -260,10 +260,37 @@ std::vector<PredictionProblem> extract_problems(const Dataset& dataset,
     return problems;
   }
   const int obs = params.observation_steps;
+  // The grid steps in which somebody is in view, as merged intervals: windows that see nobody are
+  // counted in one go, so a recording with a long gap (a sample at t = 1e12 s) costs nothing.
+  std::vector<std::pair<int64_t, int64_t>> busy;
+  for (const GridTrack& g : grid)
+    for (const GridSegment& seg : g.segments) busy.emplace_back(seg.first_step, seg.last_step());
+  std::sort(busy.begin(), busy.end());
+  std::vector<std::pair<int64_t, int64_t>> merged;
+  for (const auto& iv : busy) {
+    if (!merged.empty() && iv.first <= merged.back().second + 1)
+      merged.back().second = std::max(merged.back().second, iv.second);
+    else
+      merged.push_back(iv);
+  }
+  size_t b = 0;
+  const int64_t last_start = k_max - obs - future_steps + 1;
   // Windows are anchored at the first grid step (ATLAS: range(min_frame, max_frame, interval)).
-  for (int64_t s = k_min; s + obs + future_steps - 1 <= k_max; s += params.stride_steps) {
-    ++stats.windows;
+  for (int64_t s = k_min; s <= last_start; s += params.stride_steps) {
     const int64_t obs_last = s + obs - 1;
+    while (b < merged.size() && merged[b].second < s) ++b;
+    if (b == merged.size() || merged[b].first > obs_last) {
+      // Nobody in view in [s, obs_last] here and up to the last start before the next interval:
+      // each such window would be dropped for too few people.
+      const int64_t until =
+          b == merged.size() ? last_start : std::min(last_start, merged[b].first - obs);
+      const int64_t n = (until - s) / params.stride_steps + 1;
+      stats.windows += n;
+      stats.dropped_too_few_people += n;
+      s += (n - 1) * params.stride_steps;
+      continue;
+    }
+    ++stats.windows;
     const int64_t fut_last = obs_last + future_steps;
     PredictionProblem problem;
     bool drop = false;

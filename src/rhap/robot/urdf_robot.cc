@@ -114,9 +114,18 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
   std::map<int, urdf::JointConstSharedPtr> link_urdf_joint;
   {
     std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{model->getRoot(), -1}};
+    // urdfdom accepts a joint whose child is already in the tree (a closed kinematic loop): the
+    // walk would never end, so a link reached twice is an error.
+    std::set<std::string> seen;
     while (!stack.empty()) {
       auto [link, parent] = stack.back();
       stack.pop_back();
+      if (!seen.insert(link->name).second) {
+        throw Error(urdf_where + ": link '" + link->name +
+                    "' is reached a second time (through joint '" +
+                    (link->parent_joint ? link->parent_joint->name : std::string("?")) +
+                    "'): the joints close a kinematic loop; a URDF must be a tree");
+      }
       const int index = static_cast<int>(robot.links_.size());
       Link L;
       L.parent = parent;
