@@ -51,6 +51,10 @@ check 'grep -q "people: give-way" "$dir/gw.txt" && [ -s "$dir/outcome.png" ]' \
   "--people give-way in the table header; --plot writes a PNG"
 printf 'scene: %s/examples/scenes/ihm_hall.yaml\nstart: [0,0,0,0,0,0,0,0]\ngoal: [1,0,0,0,0,0,0,0]\nwings: 2\n' "$src" > "$dir/bad.yaml"
 expect 2 "wings" -- "$rhap" sim --scenario "$dir/bad.yaml"
+# 1e12 s of simulated time used to overflow to 0 steps (a run with no goal and no collision).
+sed "s|^timeout_s: .*|timeout_s: 1e12|" "$src/examples/scenarios/change_of_places.yaml" |
+  sed "s|^scene: ../|scene: $(cd "$src" && pwd)/examples/|" > "$dir/long.yaml"
+expect 2 "timeout_s" -- "$rhap" sim --scenario "$dir/long.yaml"
 
 chrome=""
 for c in chromium chromium-browser google-chrome; do command -v "$c" >/dev/null && chrome=$c && break; done

@@ -66,7 +66,9 @@ Scenario read_scenario(const std::string& path) {
   if (kind != "base" && kind != "whole_body") r.fail("goal_kind", "must be base or whole_body");
   s.whole_body = kind == "whole_body";
   s.timeout_s = r.number_or(root, "timeout_s", 90.0);
-  if (s.timeout_s <= 0) r.fail("timeout_s", "must be > 0");
+  // A run is simulated step by step (20 Hz): an hour is the most a scenario may ask for.
+  if (!(s.timeout_s > 0 && s.timeout_s <= 3600))
+    r.fail("timeout_s", "is " + format_number(s.timeout_s) + "; allowed: > 0 and <= 3600 s");
   if (root["person_goals"]) s.person_goals_m = points(root["person_goals"], r, "person_goals");
   const YAML::Node people = root["people"];
   if (people) {

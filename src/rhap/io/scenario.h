@@ -31,7 +31,7 @@ struct Scenario {
   std::string robot = "hsr";
   VecX start_q, goal_q;
   bool whole_body = false;  // goal_kind: whole_body (5 Hz checks) or base (10 Hz)
-  double timeout_s = 90.0;
+  double timeout_s = 90.0;  // simulated seconds a run may take, in (0, 3600]
   std::vector<Vec2> person_goals_m;
   std::vector<ScenarioPerson> people;
 };
