@@ -217,18 +217,16 @@ TEST(WalkerDataset, GoalDiscoveryFindsTheTrueGoalsAndRhapBeatsCvm) {
       map.observe(s);
     }
     const std::vector<Vec2> found = map.goal_positions();
+    const auto nearest = [](const Vec2& p, const std::vector<Vec2>& set) {
+      double d = INFINITY;
+      for (const Vec2& q : set) d = std::min(d, (p - q).norm());
+      return d;
+    };
     EXPECT_GE(found.size(), 1u) << "seed " << seed;
-    for (const Vec2& f : found) {
-      double nearest = INFINITY;
-      for (const Vec2& g : w.goals_m) nearest = std::min(nearest, (f - g).norm());
-      EXPECT_LT(nearest, 0.5) << "seed " << seed << ": found " << f.transpose();
-    }
+    for (const Vec2& f : found)
+      EXPECT_LT(nearest(f, w.goals_m), 0.5) << "seed " << seed << ": found " << f.transpose();
     int hit = 0;
-    for (const Vec2& g : w.goals_m) {
-      double best = INFINITY;
-      for (const Vec2& f : found) best = std::min(best, (f - g).norm());
-      hit += best < 0.5;
-    }
+    for (const Vec2& g : w.goals_m) hit += nearest(g, found) < 0.5;
     complete += hit == static_cast<int>(w.goals_m.size());
   }
   EXPECT_GE(complete, 5) << "recordings (of 6) in which all goals were found";

@@ -26,17 +26,6 @@ GridGeometry<D> GridGeometry<D>::make(const Veci<D>& size, const Vec<D>& origin_
 
 template <int D>
 void GridGeometry<D>::validate(const std::string& where) const {
-  // The voxel count must be representable (a wrapped product would pass every memory check).
-  int64_t count = 1;
-  for (int a = 0; a < D; ++a) {
-    if (size[a] >= 1 && __builtin_mul_overflow(count, size[a], &count)) {
-      std::ostringstream os;
-      os << where << ": a grid of ";
-      for (int b = 0; b < D; ++b) os << (b ? " x " : "") << size[b];
-      os << " voxels has more voxels than can be counted (2^63); use fewer or larger voxels";
-      throw Error(os.str());
-    }
-  }
   for (int a = 0; a < D; ++a) {
     if (size[a] < 1) {
       std::ostringstream os;
@@ -55,6 +44,13 @@ void GridGeometry<D>::validate(const std::string& where) const {
       os << where << ": origin along axis " << a << " is " << origin_m[a] << "; it must be finite";
       throw Error(os.str());
     }
+  }
+  // The voxel count must be representable (a wrapped product would pass every memory check).
+  int64_t count = 1;
+  for (int a = 0; a < D; ++a) {
+    if (__builtin_mul_overflow(count, size[a], &count))
+      throw Error(where + ": a grid of " + describe(*this) +
+                  " has more voxels than can be counted (2^63); use fewer or larger voxels");
   }
 }
 

@@ -244,35 +244,30 @@ std::vector<PredictionProblem> extract_problems(const Dataset& dataset,
   const double t0 = grid_origin_s(dataset, params);
   std::vector<GridTrack> grid;
   grid.reserve(dataset.tracks.size());
-  int64_t k_min = std::numeric_limits<int64_t>::max();
-  int64_t k_max = std::numeric_limits<int64_t>::min();
+  // The grid steps in which somebody is in view, as merged intervals (first, last), in order:
+  // windows that see nobody are counted in one go, so a recording with a long gap (a sample at
+  // t = 1e12 s) costs nothing.
+  std::vector<std::pair<int64_t, int64_t>> busy;
   for (const TrackRecord& t : dataset.tracks) {
     GridTrack g = resample_track(t, t0, params);
     smooth_track(g, params);
-    for (const GridSegment& s : g.segments) {
-      k_min = std::min(k_min, s.first_step);
-      k_max = std::max(k_max, s.last_step());
-    }
+    for (const GridSegment& seg : g.segments) busy.emplace_back(seg.first_step, seg.last_step());
     grid.push_back(std::move(g));
   }
-  if (k_min > k_max) {
+  if (busy.empty()) {
     if (stats_out) *stats_out = stats;
     return problems;
   }
-  const int obs = params.observation_steps;
-  // The grid steps in which somebody is in view, as merged intervals: windows that see nobody are
-  // counted in one go, so a recording with a long gap (a sample at t = 1e12 s) costs nothing.
-  std::vector<std::pair<int64_t, int64_t>> busy;
-  for (const GridTrack& g : grid)
-    for (const GridSegment& seg : g.segments) busy.emplace_back(seg.first_step, seg.last_step());
   std::sort(busy.begin(), busy.end());
-  std::vector<std::pair<int64_t, int64_t>> merged;
+  std::vector<std::pair<int64_t, int64_t>> merged = {busy.front()};
   for (const auto& iv : busy) {
-    if (!merged.empty() && iv.first <= merged.back().second + 1)
+    if (iv.first <= merged.back().second + 1)
       merged.back().second = std::max(merged.back().second, iv.second);
     else
       merged.push_back(iv);
   }
+  const int64_t k_min = merged.front().first, k_max = merged.back().second;
+  const int obs = params.observation_steps;
   size_t b = 0;
   const int64_t last_start = k_max - obs - future_steps + 1;
   // Windows are anchored at the first grid step (ATLAS: range(min_frame, max_frame, interval)).
