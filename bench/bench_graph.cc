@@ -18,7 +18,7 @@
 #include "rhap/graph/noise.h"
 #ifdef RHAP_HAVE_CERES
 #include "../tests/graph/graph_test_problems.h"
-#include "../tests/support/ceres_bridge.h"
+#include "peers/ceres_bridge.h"
 #endif
 
 namespace {

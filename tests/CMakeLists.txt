@@ -1,6 +1,6 @@
 # Unit tests mirror src/rhap/<module>/; one binary, every *_test.cc picked up.
 find_package(GTest REQUIRED)
-find_package(Ceres REQUIRED)  # oracle/peer in tests only (tests/support/ceres_bridge.h)
+find_package(Ceres REQUIRED)  # oracle/peer in tests only (bench/peers/ceres_bridge.h)
 find_package(Python3 COMPONENTS Interpreter)
 include(GoogleTest)
 file(GLOB_RECURSE RHAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "parse_vector.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/distance/grid_field.h"
@@ -17,7 +18,7 @@
 #include "rhap/io/heatmap.h"
 #include "rhap/io/scene.h"
 #include "rhap/planning/planner.h"
-#include "robot_choice.h"
+#include "rhap/robot/registry.h"
 
 namespace rhap::cli {
 namespace {
@@ -28,18 +29,6 @@ struct PlanOptions {
   std::optional<int> states;     // --states (unset: the scene's, else 20)
   bool json = false;
 };
-
-planning::PlannerParams preset_params(const std::string& name, const robot::RobotModel& robot) {
-  if (name == "original") return planning::PlannerParams::original_release();
-  if (name == "rhap") return planning::PlannerParams::rhap_hsr();
-  if (name == "point2d") return planning::PlannerParams::point2d_example();
-  if (name == "default") {
-    return robot.base_type() == robot::BaseType::kPlanarSE2
-               ? planning::PlannerParams::rhap_hsr()
-               : planning::PlannerParams::point2d_example();
-  }
-  throw Error("--preset: unknown preset '" + name + "'; use default, original, rhap or point2d");
-}
 
 void write_csv(const std::string& path, const planning::Trajectory& t,
                const robot::RobotModel& robot) {
@@ -108,7 +97,7 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
     if (!o.png.empty()) *floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
   }
   const planning::Planner<D> planner(robot, std::make_shared<distance::StaticTimedField<D>>(field),
-                                     preset_params(o.preset, *robot));
+                                     planning::PlannerParams::preset(o.preset, robot->base_type()));
   return planner.plan(request);
 }
 
@@ -116,7 +105,7 @@ int run_plan(const PlanOptions& o) {
   const io::Scene scene = io::read_scene(o.scene);
   const std::string robot_name = o.robot.empty() ? scene.robot : o.robot;
   check(!robot_name.empty(), o.scene, "the scene names no robot; pass --robot");
-  const auto robot = make_robot(robot_name, o.spheres);
+  const auto robot = robot::make_robot(robot_name, o.spheres);
   planning::PlanRequest r;
   check(!o.start.empty() || scene.start, o.scene, "no start configuration; pass --start");
   check(!o.goal.empty() || scene.goal, o.scene, "no goal configuration; pass --goal");
@@ -146,6 +135,7 @@ int run_plan(const PlanOptions& o) {
                         {"status", planning::to_string(res.status)},
                         {"message", res.message},
                         {"collision_free", res.collision_free()},
+                        {"solver", graph::to_string(res.solve.status)},
                         {"iterations", res.solve.iterations},
                         {"initial_cost", res.solve.initial_cost},
                         {"final_cost", res.solve.final_cost},
@@ -161,9 +151,10 @@ int run_plan(const PlanOptions& o) {
     std::cout << scene.name << " / " << robot->name() << ": " << planning::to_string(res.status)
               << " — " << res.message << "\n"
               << "  states " << r.num_states << " over " << r.total_time_s << " s, preset "
-              << o.preset << "\n  LM iterations " << res.solve.iterations << ", cost "
-              << res.solve.initial_cost << " -> " << res.solve.final_cost << ", solve "
-              << res.solve_ms << " ms (total " << res.total_ms << " ms)\n"
+              << o.preset << "\n  LM " << graph::to_string(res.solve.status) << " after "
+              << res.solve.iterations << " iterations, cost " << res.solve.initial_cost << " -> "
+              << res.solve.final_cost << ", solve " << res.solve_ms << " ms (total " << res.total_ms
+              << " ms)\n"
               << "  min clearance " << res.check.min_clearance_m << " m, max |velocity|/limit "
               << res.check.max_velocity_ratio << " (" << res.check.checked_states
               << " densely checked states)\n";

@@ -18,39 +18,20 @@
 
 #include "commands.h"
 #include "dataset_input.h"
+#include "parse_vector.h"
 #include "plot.h"
 #include "rhap/core/error.h"
-#include "rhap/prediction/baselines.h"
 #include "rhap/prediction/causal_goals.h"
 #include "rhap/prediction/diagnosis.h"
 #include "rhap/prediction/evaluate.h"
 #include "rhap/prediction/geodesic.h"
 #include "rhap/prediction/gp_predictor.h"
-#include "rhap/prediction/social_force.h"
-#include "robot_choice.h"
+#include "rhap/prediction/registry.h"
 
 namespace rhap::cli {
 namespace {
 
 using namespace rhap::prediction;
-
-// A predictor under the name the user asked for (the table's method column).
-class Named final : public Predictor {
- public:
-  Named(std::string name, std::unique_ptr<Predictor> inner)
-      : name_(std::move(name)), inner_(std::move(inner)) {}
-  std::string name() const override { return name_; }
-  Prediction predict(const PredictionScene& scene, int horizon_steps) const override {
-    return inner_->predict(scene, horizon_steps);
-  }
-  Forecast forecast(const PredictionScene& scene, int horizon_steps) const override {
-    return inner_->forecast(scene, horizon_steps);
-  }
-
- private:
-  std::string name_;
-  std::unique_ptr<Predictor> inner_;
-};
 
 struct EvalOptions {
   DatasetOptions data;
@@ -99,17 +80,7 @@ std::vector<double> parse_numbers(const std::string& s, const std::string& what)
 }
 
 GpPredictorParams gp_params(const EvalOptions& o) {
-  GpPredictorParams p;
-  if (o.preset == "default") {
-    p = GpPredictorParams{};
-  } else if (o.preset == "thor") {
-    p = GpPredictorParams::paper_thor();
-  } else if (o.preset == "oxford-ihm") {
-    p = GpPredictorParams::paper_oxford_ihm();
-  } else {
-    throw Error("--preset: unknown '" + o.preset +
-                "'; use default, thor (the paper's method, Qc 0.05) or oxford-ihm (Qc 0.2)");
-  }
+  GpPredictorParams p = gp_predictor_preset(o.preset);
   if (o.qc > 0.0) p.qc = o.qc;
   if (o.min_goal_probability >= 0.0) p.intention.min_probability = o.min_goal_probability;
   if (o.max_goal_bearing_deg >= 0.0) p.max_goal_bearing_rad = o.max_goal_bearing_deg * M_PI / 180;
@@ -126,42 +97,10 @@ GpPredictorParams gp_params(const EvalOptions& o) {
 }
 
 std::unique_ptr<Predictor> make_method(const std::string& m, const EvalOptions& o) {
-  const std::string& sp = o.sf_params;
-  check(sp == "default" || sp == "thor1" || sp == "thor3", "--sf-params",
-        "'" + sp + "' is not one of default, thor1, thor3");
-  std::unique_ptr<Predictor> p;
-  if (m == "cvm") {
-    p = std::make_unique<CvmPredictor>(SingleSample::kStationary);
-  } else if (m == "lvm") {
-    p = std::make_unique<LvmPredictor>(SingleSample::kStationary);
-  } else if (m == "atlas-cvm") {
-    p = std::make_unique<AtlasCvmPredictor>(AtlasCvmParams{}, SingleSample::kStationary);
-  } else if (m == "sof") {
-    p = std::make_unique<SofPredictor>(sp == "default" ? SofParams::atlas_default()
-                                       : sp == "thor1" ? SofParams::thor_tuned()
-                                                       : SofParams::thor3_tuned());
-  } else if (m == "zan") {
-    p = std::make_unique<ZanPredictor>(sp == "default" ? ZanParams::atlas_default()
-                                       : sp == "thor1" ? ZanParams::thor_tuned()
-                                                       : ZanParams::thor3_tuned());
-  } else if (m == "kara") {
-    p = std::make_unique<KaraPredictor>(sp == "default" ? KaraParams::atlas_default()
-                                        : sp == "thor1" ? KaraParams::thor_tuned()
-                                                        : KaraParams::thor3_tuned());
-  } else if (m == "rhap" || m == "rhap-no-intent" || m == "rhap-no-robot" || m == "rhap-no-map" ||
-             m == "rhap-no-blend" || m == "rhap-paper") {
-    GpPredictorParams g = m == "rhap-paper" ? GpPredictorParams::paper_thor() : gp_params(o);
-    g.use_goals = m != "rhap-no-intent";
-    g.use_robot = m != "rhap-no-robot";
-    g.use_map = m != "rhap-no-map";
-    if (m == "rhap-no-blend") g.blend = false;
-    p = std::make_unique<GpPredictor>(g);
-  } else {
-    throw Error("--methods: unknown method '" + m +
-                "'; use cvm, lvm, atlas-cvm, sof, zan, kara, rhap, rhap-no-intent, "
-                "rhap-no-robot, rhap-no-map, rhap-no-blend, rhap-paper");
-  }
-  return std::make_unique<Named>(m, std::move(p));
+  PredictorChoice choice;
+  choice.rhap = gp_params(o);
+  choice.social_force = o.sf_params;
+  return make_predictor(m, choice);
 }
 
 std::pair<int, int> parse_shard(const std::string& s) {

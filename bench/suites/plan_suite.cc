@@ -11,7 +11,9 @@
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/robot/point_robot.h"
 #include "suites/timing.h"
-#include "support/ceres_bridge.h"
+#ifdef RHAP_HAVE_CERES
+#include "peers/ceres_bridge.h"
+#endif
 
 namespace rhap::bench {
 namespace {
@@ -39,8 +41,10 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.rhap_check_ms = median(check_ms);
   row.rhap_iterations = res.solve.iterations;
   row.rhap_cost = res.solve.final_cost;
-  row.collision_free = res.collision_free();
+  row.collision_free = res.check.collision_free;
+  row.status = planning::to_string(res.status);
   row.max_velocity_ratio = res.check.max_velocity_ratio;
+#ifdef RHAP_HAVE_CERES
   // Ceres on the identical graph and straight-line start, with the same stopping rule
   // (relative cost decrease) and iteration limit; timed like rhap's plan() (build + solve).
   const planning::PlannerParams& p = planner.params();
@@ -67,6 +71,11 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
   row.ceres_cost = summary.final_cost;
   row.speedup_vs_ceres = tc.median_ms / tr.median_ms;
+#else
+  // Built without Ceres: no peer columns (NaN in the table, null in JSON).
+  row.ceres_ms = row.ceres_cost = row.speedup_vs_ceres = NAN;
+  row.ceres_iterations = -1;
+#endif
   return row;
 }
 
@@ -154,6 +163,7 @@ nlohmann::json to_json(const std::vector<PlanBenchRow>& rows) {
                    {"rhap_final_cost", r.rhap_cost},
                    {"ceres_final_cost", r.ceres_cost},
                    {"collision_free", r.collision_free},
+                   {"status", r.status},
                    {"max_velocity_ratio", r.max_velocity_ratio},
                    {"speedup_vs_ceres", r.speedup_vs_ceres}});
   }

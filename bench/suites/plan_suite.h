@@ -27,7 +27,8 @@ struct PlanBenchRow {
   double rhap_check_ms = 0;          // median of the dense check
   int rhap_iterations = 0, ceres_iterations = 0;
   double rhap_cost = 0, ceres_cost = 0;
-  bool collision_free = false;
+  bool collision_free = false;  // the dense check found no collision (velocities aside)
+  std::string status;           // the planner's verdict (planner.h PlanStatus)
   double max_velocity_ratio = 0;
   double speedup_vs_ceres = 0;
 };

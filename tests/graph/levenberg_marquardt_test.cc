@@ -6,7 +6,7 @@
 
 #include "graph/graph_test_problems.h"
 #include "rhap/core/error.h"
-#include "support/ceres_bridge.h"
+#include "peers/ceres_bridge.h"
 
 namespace rhap::graph {
 namespace {

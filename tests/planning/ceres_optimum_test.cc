@@ -12,7 +12,7 @@
 #include "rhap/io/scene.h"
 #include "rhap/planning/planner.h"
 #include "rhap/robot/point_robot.h"
-#include "support/ceres_bridge.h"
+#include "peers/ceres_bridge.h"
 
 namespace rhap::planning {
 namespace {

@@ -50,7 +50,11 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
     PlanRequest r{*s.start, *s.goal, {}, {}, 0.0, 20, 0.0};
     r.total_time_s = *s.total_time_s;
     const PlanResult res = planner.plan(r);
-    EXPECT_EQ(res.status, PlanStatus::kCollisionFree) << name << ": " << res.message;
+    // The release's trajectory is collision-free but too fast between its support states.
+    EXPECT_EQ(res.status, std::string(name) == "rhap" ? PlanStatus::kCollisionFree
+                                                      : PlanStatus::kOverVelocityLimit)
+        << name << ": " << res.message;
+    EXPECT_TRUE(res.check.collision_free);
     std::cout << name << ": " << res.message << ", iterations " << res.solve.iterations
               << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
               << res.solve_ms << " ms\n";
@@ -135,8 +139,74 @@ TEST(Planner, UnreachableGoalIsFlagged) {
   // The goal is inside a box: the trajectory must end in collision and say so.
   PlanRequest r{*s.start, (VecX(2) << 3.8, 3.4).finished(), {}, {}, 10.0, 20, 0.0};
   const PlanResult res = planner.plan(r);
-  EXPECT_EQ(res.status, PlanStatus::kInCollision) << res.message;
+  EXPECT_EQ(res.status, PlanStatus::kGoalInCollision) << res.message;
+  EXPECT_NE(res.message.find("goal"), std::string::npos);
   EXPECT_FALSE(res.check.collision_free);
+  EXPECT_FALSE(res.collision_free());
+}
+
+// Nothing anywhere: every configuration is 10 m from an obstacle.
+class EmptySpace final : public distance::DistanceField<3> {
+ public:
+  double distance(const Vec3&, Vec3* J) const override {
+    if (J) J->setZero();
+    return 10.0;
+  }
+};
+
+TEST(Planner, TooFastIsNotCollisionFree) {
+  auto hsr = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  const Planner<3> planner(
+      hsr, std::make_shared<distance::StaticTimedField<3>>(std::make_shared<EmptySpace>()),
+      PlannerParams::rhap_hsr());
+  PlanRequest r{VecX::Zero(8), VecX::Zero(8), {}, {}, 20.0, 20, 0.0};
+  r.goal_q[0] = 2.0;  // 2 m of base travel
+  const PlanResult slow = planner.plan(r);
+  EXPECT_EQ(slow.status, PlanStatus::kCollisionFree) << slow.brief();
+  EXPECT_TRUE(slow.check.within_velocity_limits());
+  r.total_time_s = 1.0;  // 2 m in 1 s: far beyond the HSR's base speed
+  const PlanResult fast = planner.plan(r);
+  EXPECT_EQ(fast.status, PlanStatus::kOverVelocityLimit) << fast.brief();
+  EXPECT_GT(fast.check.max_velocity_ratio, 1.5);
+  EXPECT_FALSE(fast.collision_free());
+  EXPECT_NE(fast.brief().find("over_velocity_limit"), std::string::npos);
+}
+
+TEST(Planner, TryPlanReturnsAStatusForABadRequest) {
+  const io::Scene s = io::read_scene(kScenes + "point2d_boxes.yaml");
+  const Planner<2> planner(std::make_shared<robot::PointRobot>(2, 0.2), field2(s),
+                           PlannerParams::point2d_example());
+  PlanRequest r{*s.start, *s.goal, {}, {}, 10.0, 1, 0.0};
+  const PlanResult bad = planner.try_plan(r);
+  EXPECT_EQ(bad.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(bad.message.find("at least 2 states"), std::string::npos) << bad.message;
+  EXPECT_TRUE(bad.trajectory.states.empty());
+  r.num_states = 20;
+  EXPECT_EQ(planner.try_plan(r).status, PlanStatus::kCollisionFree);
+}
+
+}  // namespace
+}  // namespace rhap::planning
+
+namespace rhap::planning {
+namespace {
+
+TEST(PlannerParams, PresetsByName) {
+  EXPECT_EQ(PlannerParams::preset("original", robot::BaseType::kVector).qc,
+            PlannerParams::original_release().qc);
+  EXPECT_EQ(PlannerParams::preset("rhap", robot::BaseType::kVector).qc,
+            PlannerParams::rhap_hsr().qc);
+  // "default" follows the robot: rhap's HSR preset for a mobile base, GPMP2's 2-D example else.
+  EXPECT_EQ(PlannerParams::preset("default", robot::BaseType::kPlanarSE2).qc,
+            PlannerParams::rhap_hsr().qc);
+  EXPECT_EQ(PlannerParams::preset("default", robot::BaseType::kVector).check_inter,
+            PlannerParams::point2d_example().check_inter);
+  try {
+    PlannerParams::preset("fast", robot::BaseType::kVector);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("point2d"), std::string::npos);
+  }
 }
 
 }  // namespace

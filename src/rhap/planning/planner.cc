@@ -6,11 +6,7 @@
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/gp/constant_velocity.h"
-#include "rhap/planning/gp_prior_factor.h"
-#include "rhap/planning/interpolated_factors.h"
-#include "rhap/planning/interpolation.h"
-#include "rhap/planning/limit_factor.h"
-#include "rhap/planning/prior_factor.h"
+#include "rhap/planning/gp_problem.h"
 
 namespace rhap::planning {
 
@@ -46,6 +42,15 @@ PlannerParams PlannerParams::point2d_example() {
   return p;
 }
 
+PlannerParams PlannerParams::preset(const std::string& name, robot::BaseType base) {
+  if (name == "original") return original_release();
+  if (name == "rhap") return rhap_hsr();
+  if (name == "point2d") return point2d_example();
+  if (name == "default")
+    return base == robot::BaseType::kPlanarSE2 ? rhap_hsr() : point2d_example();
+  throw Error("--preset: unknown preset '" + name + "'; use default, original, rhap or point2d");
+}
+
 void PlannerParams::validate() const {
   const auto need = [](bool ok, const char* what) { check(ok, "PlannerParams", what); };
   need(std::isfinite(qc) && qc > 0, "qc must be finite and > 0");
@@ -66,6 +71,12 @@ const char* to_string(PlanStatus s) {
       return "in_collision";
     case PlanStatus::kStartInCollision:
       return "start_in_collision";
+    case PlanStatus::kGoalInCollision:
+      return "goal_in_collision";
+    case PlanStatus::kOverVelocityLimit:
+      return "over_velocity_limit";
+    case PlanStatus::kInvalidRequest:
+      return "invalid_request";
     case PlanStatus::kSolverFailed:
       return "solver_failed";
   }
@@ -121,91 +132,30 @@ template <int D>
 graph::FactorGraph Planner<D>::build_graph(const PlanRequest& r) const {
   const int d = robot_->dof();
   const int n = r.num_states;
-  const double dt = r.total_time_s / (n - 1);
-  const robot::BaseType base = robot_->base_type();
-  const int yaw = base == robot::BaseType::kPlanarSE2 ? 2 : -1;
+  const int yaw = robot_->base_type() == robot::BaseType::kPlanarSE2 ? 2 : -1;
   const VecX zero = VecX::Zero(d);
-  graph::FactorGraph g;
-  g.add(std::make_shared<StatePriorFactor>(0, r.start_q, r.start_v.size() ? r.start_v : zero,
-                                           params_.prior_sigma, params_.prior_sigma, yaw));
-  g.add(std::make_shared<StatePriorFactor>(n - 1, r.goal_q, r.goal_v.size() ? r.goal_v : zero,
-                                           params_.prior_sigma, params_.prior_sigma, yaw));
+  GpProblem<D> problem(robot_, n, r.t0_s, r.total_time_s / (n - 1), Qc_);
+  problem.prior(0, r.start_q, r.start_v.size() ? r.start_v : zero, params_.prior_sigma,
+                params_.prior_sigma, yaw);
+  problem.prior(n - 1, r.goal_q, r.goal_v.size() ? r.goal_v : zero, params_.prior_sigma,
+                params_.prior_sigma, yaw);
+  problem.obstacles(field_, params_.obstacle, params_.check_inter);
   const robot::JointLimits& lim = robot_->limits();
-  const bool vel = params_.velocity_limits && lim.velocity_max.allFinite();
-  const bool pos = params_.position_limits &&
-                   (lim.lower.array().isFinite().any() || lim.upper.array().isFinite().any());
-  std::vector<gp::GpInterpolator> obstacle_interp, velocity_interp;
-  for (int j = 1; j <= params_.check_inter; ++j) {
-    obstacle_interp.emplace_back(dt * j / (params_.check_inter + 1), dt, Qc_);
+  if (params_.velocity_limits && lim.velocity_max.allFinite()) {
+    problem.velocity_limits({-lim.velocity_max, lim.velocity_max, params_.limit_sigma,
+                             params_.limit_threshold_m, params_.velocity_check_inter});
   }
-  if (vel) {
-    for (int j = 1; j <= params_.velocity_check_inter; ++j) {
-      velocity_interp.emplace_back(dt * j / (params_.velocity_check_inter + 1), dt, Qc_);
-    }
+  if (params_.position_limits &&
+      (lim.lower.array().isFinite().any() || lim.upper.array().isFinite().any())) {
+    problem.position_limits(
+        {lim.lower, lim.upper, params_.limit_sigma, params_.limit_threshold_m, 0});
   }
-  // Every interval has the same Δt: the GP prior's whitening is computed once.
-  const auto gp_constants = GpPriorConstants::make(base, dt, Qc_);
-  for (int k = 0; k < n; ++k) {
-    const double t_k = r.t0_s + k * dt;
-    g.add(std::make_shared<ObstacleFactor<D>>(k, robot_, field_, t_k, params_.obstacle));
-    if (vel) {
-      g.add(std::make_shared<LimitFactor>(k, LimitFactor::Part::kVelocity, -lim.velocity_max,
-                                          lim.velocity_max, params_.limit_sigma,
-                                          params_.limit_threshold_m));
-    }
-    if (pos) {
-      g.add(std::make_shared<LimitFactor>(k, LimitFactor::Part::kPosition, lim.lower, lim.upper,
-                                          params_.limit_sigma, params_.limit_threshold_m));
-    }
-    if (k + 1 == n) break;
-    g.add(std::make_shared<GpPriorFactor>(k, k + 1, gp_constants));
-    for (const auto& ip : obstacle_interp) {
-      g.add(std::make_shared<InterpolatedObstacleFactor<D>>(k, k + 1, robot_, field_, t_k, ip,
-                                                            params_.obstacle));
-    }
-    for (const auto& ip : velocity_interp) {
-      g.add(std::make_shared<InterpolatedVelocityLimitFactor>(
-          k, k + 1, base, ip, lim.velocity_max, params_.limit_sigma, params_.limit_threshold_m));
-    }
-  }
-  return g;
+  return problem.build();
 }
 
 template <int D>
 TrajectoryCheck Planner<D>::check_trajectory(const Trajectory& t, int per_interval) const {
-  TrajectoryCheck c;
-  const VecX& vmax = robot_->limits().velocity_max;
-  VecX h, dist, q, v;
-  const auto visit = [&](double time_s, const VecX& qq, const VecX& vv) {
-    sphere_hinges<D>(*robot_, *field_, time_s, 0.0, qq, &h, nullptr, &dist);
-    const double m = dist.minCoeff();
-    if (m < c.min_clearance_m) c.min_clearance_m = m;
-    if (m < 0.0 && c.collision_free) {
-      c.collision_free = false;
-      c.first_collision_time_s = time_s;
-    }
-    for (int j = 0; j < vv.size(); ++j) {
-      if (std::isfinite(vmax[j])) {
-        c.max_velocity_ratio = std::max(c.max_velocity_ratio, std::abs(vv[j]) / vmax[j]);
-      }
-    }
-    ++c.checked_states;
-  };
-  // Every interval has the same Δt, so the interpolators (Λ(τ), Ψ(τ)) are built once.
-  std::vector<gp::GpInterpolator> interp;
-  for (int j = 1; j < per_interval && t.size() > 1; ++j) {
-    interp.emplace_back(t.dt_s * j / per_interval, t.dt_s, t.Qc);
-  }
-  for (int k = 0; k + 1 < t.size(); ++k) {
-    visit(t.time(k), t.q(k), t.v(k));
-    for (int j = 1; j < per_interval; ++j) {
-      const gp::GpInterpolator& ip = interp[j - 1];
-      interpolate_state(t.base, t.states[k], t.states[k + 1], ip, &q, &v);
-      visit(t.time(k) + ip.tau_s(), q, v);
-    }
-  }
-  visit(t.time(t.size() - 1), t.q(t.size() - 1), t.v(t.size() - 1));
-  return c;
+  return dense_check<D>(*robot_, *field_, t, per_interval, t.t0_s);
 }
 
 template <int D>
@@ -237,22 +187,31 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
   sw.restart();
   result.check = check_trajectory(result.trajectory, params_.collision_check_inter);
   result.check_ms = sw.elapsed_ms();
-  // Is the start itself in collision?
-  VecX h, dist;
-  sphere_hinges<D>(*robot_, *field_, r.t0_s, 0.0, r.start_q, &h, nullptr, &dist);
+  // Are the start or the goal themselves in collision?
+  VecX h, start_d, goal_d;
+  sphere_hinges<D>(*robot_, *field_, r.t0_s, 0.0, r.start_q, &h, nullptr, &start_d);
+  sphere_hinges<D>(*robot_, *field_, r.t0_s + r.total_time_s, 0.0, r.goal_q, &h, nullptr, &goal_d);
   std::ostringstream msg;
   if (result.solve.status == graph::SolveStatus::kNumericalFailure ||
       result.solve.status == graph::SolveStatus::kInvalidInput) {
     result.status = PlanStatus::kSolverFailed;
     msg << "solver failed: " << result.solve.message;
-  } else if (dist.minCoeff() < 0.0) {
+  } else if (start_d.minCoeff() < 0.0) {
     result.status = PlanStatus::kStartInCollision;
-    msg << "the start configuration is in collision (clearance " << dist.minCoeff()
+    msg << "the start configuration is in collision (clearance " << start_d.minCoeff()
         << " m); planned anyway, do not trust the result";
+  } else if (goal_d.minCoeff() < 0.0) {
+    result.status = PlanStatus::kGoalInCollision;
+    msg << "the goal configuration is in collision at t = " << r.t0_s + r.total_time_s
+        << " s (clearance " << goal_d.minCoeff() << " m); planned anyway, do not execute";
   } else if (!result.check.collision_free) {
     result.status = PlanStatus::kInCollision;
     msg << "the optimised trajectory collides at t = " << result.check.first_collision_time_s
         << " s (min clearance " << result.check.min_clearance_m << " m)";
+  } else if (!result.check.within_velocity_limits()) {
+    result.status = PlanStatus::kOverVelocityLimit;
+    msg << "collision-free, but a joint moves at " << result.check.max_velocity_ratio
+        << "x its velocity limit; do not execute (more time or more states may help)";
   } else {
     result.status = PlanStatus::kCollisionFree;
     msg << "collision-free, min clearance " << result.check.min_clearance_m << " m";
@@ -260,6 +219,28 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
   result.message = msg.str();
   result.total_ms = total.elapsed_ms();
   return result;
+}
+
+template <int D>
+PlanResult Planner<D>::try_plan(const PlanRequest& r, const Trajectory* initial) const {
+  try {
+    validate(r);
+  } catch (const Error& e) {
+    PlanResult out;
+    out.status = PlanStatus::kInvalidRequest;
+    out.message = e.what();
+    return out;
+  }
+  return plan(r, initial);
+}
+
+std::string PlanResult::brief() const {
+  std::ostringstream os;
+  os << to_string(status) << " (solver " << graph::to_string(solve.status) << " after "
+     << solve.iterations << " iterations, cost " << solve.initial_cost << " -> " << solve.final_cost
+     << "), min clearance " << check.min_clearance_m << " m, max velocity/limit "
+     << check.max_velocity_ratio << ", " << total_ms << " ms";
+  return os.str();
 }
 
 template class Planner<2>;

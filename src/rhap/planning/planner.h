@@ -12,6 +12,7 @@
 #include "rhap/distance/field.h"
 #include "rhap/graph/factor_graph.h"
 #include "rhap/graph/levenberg_marquardt.h"
+#include "rhap/planning/dense_check.h"
 #include "rhap/planning/obstacle_factor.h"
 #include "rhap/planning/trajectory.h"
 #include "rhap/robot/robot_model.h"
@@ -42,6 +43,9 @@ struct PlannerParams {
   static PlannerParams rhap_hsr();
   // GPMP2's 2-D point-robot example settings (issue 3): Qc = I, ε 0.2, σ_obs 0.1, check_inter 5.
   static PlannerParams point2d_example();
+  // By name: "original", "rhap", "point2d", or "default" (rhap for a mobile base, point2d
+  // otherwise). Throws rhap::Error for an unknown name, listing the allowed ones.
+  static PlannerParams preset(const std::string& name, robot::BaseType base);
 
   // Throws rhap::Error naming the bad field.
   void validate() const;
@@ -55,22 +59,19 @@ struct PlanRequest {
   double t0_s = 0.0;           // absolute time of the start state (fields are queried at it)
 };
 
+// The verdict on a plan. Whether the solver converged is separate (PlanResult::solve.status:
+// converged, iteration limit, damping overflow, …): GPMP2 often stops at its iteration limit with
+// a good trajectory, so a collision-free plan is usable whatever the solver's reason to stop.
 enum class PlanStatus {
-  kCollisionFree,     // solved; the dense check found no collision
-  kInCollision,       // solved, but the dense check found a collision: do not execute
-  kStartInCollision,  // the start itself is in collision (planned anyway; flagged)
-  kSolverFailed,      // the solver failed numerically; the trajectory is the best iterate
+  kCollisionFree,      // solved; the dense check found no collision and no joint too fast
+  kInCollision,        // solved, but the dense check found a collision: do not execute
+  kStartInCollision,   // the start itself is in collision (planned anyway; flagged)
+  kGoalInCollision,    // the goal itself is in collision at the end time (planned anyway)
+  kOverVelocityLimit,  // collision-free, but a joint exceeds its velocity limit somewhere
+  kInvalidRequest,     // try_plan only: the request failed validate() (message says why)
+  kSolverFailed,       // the solver failed numerically; the trajectory is the best iterate
 };
 const char* to_string(PlanStatus s);
-
-// Dense check of a trajectory against the field and the robot's velocity limits.
-struct TrajectoryCheck {
-  bool collision_free = true;
-  double min_clearance_m = INFINITY;  // min over checked states and spheres of d − r
-  double first_collision_time_s = NAN;
-  double max_velocity_ratio = 0.0;  // max over checked states and joints of |q̇| / limit
-  int checked_states = 0;
-};
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kSolverFailed;
@@ -80,6 +81,14 @@ struct PlanResult {
   TrajectoryCheck check;
   double build_ms = 0.0, solve_ms = 0.0, check_ms = 0.0, total_ms = 0.0;
   bool collision_free() const { return status == PlanStatus::kCollisionFree; }
+  // Clear of everything the field knows, whatever the velocities (kCollisionFree or
+  // kOverVelocityLimit): what the receding horizon adopts, its executor tracking the trajectory
+  // within the robot's limits.
+  bool clear_of_obstacles() const {
+    return status == PlanStatus::kCollisionFree || status == PlanStatus::kOverVelocityLimit;
+  }
+  // One line: verdict, solver status and iterations, clearance, velocity ratio, time.
+  std::string brief() const;
 };
 
 template <int D>
@@ -91,6 +100,9 @@ class Planner {
   // Plans from a straight line, or from `initial` (same number of states) when given.
   // Throws rhap::Error on invalid requests (sizes, NaN, limits, times, state counts).
   PlanResult plan(const PlanRequest& request, const Trajectory* initial = nullptr) const;
+  // The same, but an invalid request comes back as PlanStatus::kInvalidRequest with the reason
+  // in `message` instead of an exception (for loops that must go on, e.g. a receding horizon).
+  PlanResult try_plan(const PlanRequest& request, const Trajectory* initial = nullptr) const;
 
   graph::FactorGraph build_graph(const PlanRequest& request) const;
   TrajectoryCheck check_trajectory(const Trajectory& trajectory, int per_interval) const;

@@ -9,6 +9,7 @@
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/gp/se2.h"
+#include "rhap/planning/dense_check.h"
 #include "rhap/planning/obstacle_factor.h"
 
 namespace rhap::planning {
@@ -130,10 +131,10 @@ double RecedingHorizonPlanner::estimate_time_s(const VecX& q) const {
 }
 
 double RecedingHorizonPlanner::state_obstacle_cost(double t_s, const VecX& q) const {
-  const ObstacleCostParams& o = params_.planner.obstacle;
-  VecX h;
-  sphere_hinges<3>(*robot_, *field_, t_s, o.epsilon_m, q, &h, nullptr);
-  return 0.5 * h.squaredNorm() / (o.sigma * o.sigma);
+  // The planner's own obstacle factor on this state: ½‖e‖², e = h / σ_obs.
+  VecX e;
+  ObstacleFactor<3>(0, robot_, field_, t_s, params_.planner.obstacle).evaluate_q(q, &e, nullptr);
+  return 0.5 * e.squaredNorm();
 }
 
 double RecedingHorizonPlanner::remaining_obstacle_cost(const Trajectory& t, double t_s) const {
@@ -148,15 +149,8 @@ bool RecedingHorizonPlanner::collision_free_from(const Trajectory& t, double t_s
                                                  double hold_until_s) const {
   const double end = t.time(t.size() - 1);
   const double step = t.dt_s / params_.check_per_interval;
-  double min_c = INFINITY;
-  VecX q, h, dist;
-  for (double time = t_s;; time += step) {
-    const double tt = std::min(time, end);
-    t.at(tt, &q);
-    sphere_hinges<3>(*robot_, *field_, tt, 0.0, q, &h, nullptr, &dist);
-    min_c = std::min(min_c, dist.minCoeff());
-    if (tt >= end) break;
-  }
+  double min_c =
+      dense_check<3>(*robot_, *field_, t, params_.check_per_interval, t_s).min_clearance_m;
   if (hold_until_s > std::max(end, t_s))
     min_c = std::min(min_c, hold_clearance(*robot_, *field_, t.q(t.size() - 1), std::max(end, t_s),
                                            hold_until_s, step));
@@ -264,18 +258,8 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
 }
 
 bool RecedingHorizonPlanner::clear_of_static(const Trajectory& t, double t_s) const {
-  if (!static_) return true;
-  const double end = t.time(t.size() - 1);
-  const double step = t.dt_s / params_.check_per_interval;
-  VecX q, h, dist;
-  for (double time = t_s;; time += step) {
-    const double tt = std::min(time, end);
-    t.at(tt, &q);
-    sphere_hinges<3>(*robot_, *static_, tt, 0.0, q, &h, nullptr, &dist);
-    if (dist.minCoeff() < 0.0) return false;
-    if (tt >= end) break;
-  }
-  return true;
+  return !static_ ||
+         dense_check<3>(*robot_, *static_, t, params_.check_per_interval, t_s, true).collision_free;
 }
 
 int RecedingHorizonPlanner::states_for(double total_time_s) const {
@@ -302,7 +286,7 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int c = 0; c < n; ++c) {
     try {
-      (*results)[c] = planner_.plan(requests[c], &inits[c]);
+      (*results)[c] = planner_.try_plan(requests[c], &inits[c]);
     } catch (...) {
       errors[c] = std::current_exception();
     }
@@ -316,7 +300,7 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
   for (int c = 0; c < n; ++c) {
     const PlanResult& r = (*results)[c];
     charged += params_.budget_clock == BudgetClock::kModel ? charge_ms(r) : 0.0;
-    if (!r.collision_free()) continue;
+    if (!r.clear_of_obstacles()) continue;
     // Clearance up to the comfort margin first, then cost.
     const double m = params_.comfort_clearance_m;
     const double room = std::min(r.check.min_clearance_m, m);
@@ -328,7 +312,7 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
   }
   // Hysteresis: the incumbent (the shifted previous plan, candidate 0 of a warm re-plan) is only
   // replaced by a clear gain, so prediction noise does not flip the side the robot passes on.
-  if (incumbent && best > 0 && (*results)[0].collision_free()) {
+  if (incumbent && best > 0 && (*results)[0].clear_of_obstacles()) {
     const double m = params_.comfort_clearance_m;
     const PlanResult &a = (*results)[0], &b = (*results)[best];
     const double room_a = std::min(a.check.min_clearance_m, m);
@@ -393,7 +377,7 @@ bool RecedingHorizonPlanner::evade(double t_s, const VecX& q, const VecX& v, Cyc
     if (r.trajectory.size() < 2 || r.status == PlanStatus::kSolverFailed) continue;
     const double until = r.trajectory.time(r.trajectory.size() - 1) + E.hold_s;
     const bool free = collision_free_from(r.trajectory, t_s, &c_hold[c], until);
-    if (free && r.collision_free()) {
+    if (free && r.clear_of_obstacles()) {
       chosen = static_cast<int>(c);
       chosen_c = c_hold[c];
       break;

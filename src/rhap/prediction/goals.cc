@@ -9,7 +9,6 @@
 namespace rhap::prediction {
 namespace {
 
-std::string fmt(double v) { return format_number(v); }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 }  // namespace
@@ -20,7 +19,7 @@ void GoalMapParams::validate(const std::string& where) const {
   positive(cell_size_m, "cell_size_m");
   positive(speed_threshold_mps, "speed_threshold_mps");
   check(std::isfinite(goal_fraction) && goal_fraction >= 0.0 && goal_fraction < 1.0, where,
-        "goal_fraction = " + fmt(goal_fraction) + " must be in [0, 1)");
+        "goal_fraction = " + format_number(goal_fraction) + " must be in [0, 1)");
   non_negative(min_goal_visits, "min_goal_visits");
   non_negative(semantic_merge_radius_m, "semantic_merge_radius_m");
   non_negative(semantic_relative_weight, "semantic_relative_weight");
@@ -47,7 +46,7 @@ GoalMap GoalMap::covering(const Vec2& min_m, const Vec2& max_m, GoalMapParams pa
 void GoalMap::observe(const Vec2& p_m, double speed_mps) {
   check(finite(p_m), "GoalMap::observe", "position is not finite");
   check(std::isfinite(speed_mps) && speed_mps >= 0.0, "GoalMap::observe",
-        "speed_mps = " + fmt(speed_mps) + " must be finite and >= 0");
+        "speed_mps = " + format_number(speed_mps) + " must be finite and >= 0");
   if (speed_mps >= params_.speed_threshold_mps) return;
   const Vec2i idx = visits_.geometry().index_of(p_m);
   if (!visits_.geometry().contains_index(idx)) {

@@ -6,19 +6,13 @@
 
 #include "rhap/core/error.h"
 #include "rhap/distance/primitives.h"
-#include "rhap/graph/factor_graph.h"
 #include "rhap/planning/avoidance_factor.h"
-#include "rhap/planning/gp_prior_factor.h"
-#include "rhap/planning/interpolated_factors.h"
-#include "rhap/planning/obstacle_factor.h"
-#include "rhap/planning/prior_factor.h"
+#include "rhap/planning/gp_problem.h"
 #include "rhap/prediction/geodesic.h"
 #include "rhap/robot/point_robot.h"
 
 namespace rhap::prediction {
 namespace {
-
-std::string fmt(double v) { return format_number(v); }
 
 // The scene's obstacles as one field: min(d_map(p), min_j ‖p − c_j‖ − r_j).
 class SceneObstacleField final : public distance::DistanceField2 {
@@ -87,13 +81,8 @@ GpPredictorParams GpPredictorParams::paper_thor() {
 
 void GpPredictorParams::validate() const {
   const std::string where = "GpPredictorParams";
-  const auto positive = [&](double v, const char* what) {
-    check(std::isfinite(v) && v > 0.0, where, std::string(what) + " = " + fmt(v) + " must be > 0");
-  };
-  const auto non_negative = [&](double v, const char* what) {
-    check(std::isfinite(v) && v >= 0.0, where,
-          std::string(what) + " = " + fmt(v) + " must be finite and >= 0");
-  };
+  const auto positive = [&](double v, const char* what) { check_positive(v, where, what); };
+  const auto non_negative = [&](double v, const char* what) { check_non_negative(v, where, what); };
   positive(qc, "qc");
   non_negative(obstacle_epsilon_m, "obstacle_epsilon_m");
   non_negative(route_obstacle_epsilon_m, "route_obstacle_epsilon_m");
@@ -191,34 +180,22 @@ void GpPredictor::solve(const PredictionScene& scene, const distance::DistanceFi
       times.push_back(scene.t_now_s + static_cast<double>(k) * scene.dt_s);
     robot = std::make_shared<planning::MovingPoint<2>>(times, scene.robot_positions_m);
   }
-  graph::FactorGraph graph;
-  graph.add(std::make_shared<planning::StatePriorFactor>(0, person.start_m, person.velocity_mps,
-                                                         params_.start_sigma, params_.start_sigma));
+  planning::GpProblem<2> problem(person_model, n, scene.t_now_s, dt, Qc);
+  problem.prior(0, person.start_m, person.velocity_mps, params_.start_sigma, params_.start_sigma);
   if (to_goal) {
-    graph.add(std::make_shared<planning::StatePriorFactor>(
-        n - 1, goal, Vec2::Zero().eval(), params_.goal_sigma, params_.goal_velocity_sigma));
+    problem.prior(n - 1, goal, Vec2::Zero(), params_.goal_sigma, params_.goal_velocity_sigma);
   }
-  std::vector<gp::GpInterpolator> interps;
-  for (int j = 1; j <= params_.check_inter; ++j)
-    interps.emplace_back(dt * j / (params_.check_inter + 1), dt, Qc);
-  const auto gp_constants = planning::GpPriorConstants::make(robot::BaseType::kVector, dt, Qc);
-  for (int k = 0; k + 1 < n; ++k) {
-    graph.add(std::make_shared<planning::GpPriorFactor>(k, k + 1, gp_constants));
-    if (obstacles) {
-      for (const gp::GpInterpolator& it : interps)
-        graph.add(std::make_shared<planning::InterpolatedObstacleFactor<2>>(
-            k, k + 1, person_model, field, traj.time(k), it, obstacle));
-    }
+  if (obstacles) problem.obstacles(field, obstacle, params_.check_inter, 1);
+  if (robot) {
+    problem.extra([&](int k, double t_k) {
+      std::vector<std::shared_ptr<const graph::Factor>> out;
+      if (k >= 1)
+        out.push_back(std::make_shared<planning::AvoidanceFactor<2>>(
+            k, person_model, robot, t_k, params_.robot_epsilon_m, params_.robot_sigma));
+      return out;
+    });
   }
-  for (int k = 1; k < n; ++k) {
-    if (obstacles)
-      graph.add(std::make_shared<planning::ObstacleFactor<2>>(k, person_model, field, traj.time(k),
-                                                              obstacle));
-    if (robot)
-      graph.add(std::make_shared<planning::AvoidanceFactor<2>>(
-          k, person_model, robot, traj.time(k), params_.robot_epsilon_m, params_.robot_sigma));
-  }
-
+  const graph::FactorGraph graph = problem.build();
   graph::Values values(traj.states);
   h.solve = graph::solve_lm(graph, &values, params_.lm);
   traj.states = values.vars();

@@ -9,20 +9,19 @@
 namespace rhap::prediction {
 namespace {
 
-std::string fmt(double v) { return format_number(v); }
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 }  // namespace
 
 void IntentionParams::validate(const std::string& where) const {
   check(std::isfinite(lambda_per_rad) && lambda_per_rad >= 0.0, where,
-        "lambda_per_rad = " + fmt(lambda_per_rad) + " must be finite and >= 0");
+        "lambda_per_rad = " + format_number(lambda_per_rad) + " must be finite and >= 0");
   check(history_steps >= 1, where,
         "history_steps = " + std::to_string(history_steps) + " must be >= 1");
   check(std::isfinite(min_speed_mps) && min_speed_mps >= 0.0, where,
-        "min_speed_mps = " + fmt(min_speed_mps) + " must be finite and >= 0");
+        "min_speed_mps = " + format_number(min_speed_mps) + " must be finite and >= 0");
   check(std::isfinite(min_probability) && min_probability >= 0.0 && min_probability <= 1.0, where,
-        "min_probability = " + fmt(min_probability) + " must be in [0, 1]");
+        "min_probability = " + format_number(min_probability) + " must be in [0, 1]");
 }
 
 IntentionRecogniser::IntentionRecogniser(IntentionParams params) : params_(params) {
@@ -33,7 +32,7 @@ IntentionEstimate IntentionRecogniser::estimate(const std::vector<Vec2>& x, doub
                                                 const std::vector<Vec2>& goals,
                                                 const std::vector<double>& prior_in) const {
   const std::string where = "IntentionRecogniser::estimate";
-  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + fmt(dt_s) + " must be > 0");
+  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + format_number(dt_s) + " must be > 0");
   for (size_t i = 0; i < x.size(); ++i)
     check(finite(x[i]), where, "position " + std::to_string(i) + " is not finite");
   for (size_t k = 0; k < goals.size(); ++k)
@@ -47,7 +46,8 @@ IntentionEstimate IntentionRecogniser::estimate(const std::vector<Vec2>& x, doub
     double sum = 0.0;
     for (size_t k = 0; k < K; ++k) {
       check(std::isfinite(prior_in[k]) && prior_in[k] >= 0.0, where,
-            "prior[" + std::to_string(k) + "] = " + fmt(prior_in[k]) + " must be finite, >= 0");
+            "prior[" + std::to_string(k) + "] = " + format_number(prior_in[k]) +
+                " must be finite, >= 0");
       sum += prior_in[k];
     }
     check(sum > 0.0, where, "the prior sums to 0; at least one goal needs a positive prior");

@@ -20,21 +20,6 @@ constexpr double kInsideOffset_m = 1e-3;  // repelling point when inside the fie
 
 bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-void check_positive(double v, const std::string& where, const char* name) {
-  check(std::isfinite(v) && v > 0.0, where,
-        std::string(name) + " = " + fmt(v) + " must be finite and > 0");
-}
-void check_non_negative(double v, const std::string& where, const char* name) {
-  check(std::isfinite(v) && v >= 0.0, where,
-        std::string(name) + " = " + fmt(v) + " must be finite and >= 0");
-}
-
 // One simulated person.
 struct Agent {
   Vec2 p = Vec2::Zero();
@@ -109,7 +94,7 @@ Vec2 heading_of(const Vec2& v) { return v / (v.norm() + kHeadingEps); }
 
 void validate_scene(const PredictionScene& scene, int horizon_steps, const std::string& where) {
   check(std::isfinite(scene.dt_s) && scene.dt_s > 0.0, where,
-        "scene.dt_s = " + fmt(scene.dt_s) + " must be finite and > 0");
+        "scene.dt_s = " + format_number(scene.dt_s) + " must be finite and > 0");
   check(horizon_steps >= 0, where,
         "horizon_steps = " + std::to_string(horizon_steps) + " must be >= 0");
   for (size_t i = 0; i < scene.people.size(); ++i) {
@@ -128,8 +113,8 @@ void validate_scene(const PredictionScene& scene, int horizon_steps, const std::
     const PointObstacle& ob = scene.point_obstacles[o];
     check(finite(ob.centre_m) && std::isfinite(ob.radius_m) && ob.radius_m >= 0.0, where,
           "point obstacle " + std::to_string(o) +
-              " must have a finite centre and a finite radius >= 0 (radius " + fmt(ob.radius_m) +
-              ")");
+              " must have a finite centre and a finite radius >= 0 (radius " +
+              format_number(ob.radius_m) + ")");
   }
 }
 
@@ -286,7 +271,7 @@ std::vector<double> velocity_window_weights(VelocityWindow window, double sigma_
       break;
     case VelocityWindow::kGaussian: {
       check(std::isfinite(sigma_steps) && sigma_steps > 0.0, "velocity_window_weights",
-            "sigma_steps = " + fmt(sigma_steps) + " must be finite and > 0");
+            "sigma_steps = " + format_number(sigma_steps) + " must be finite and > 0");
       const double centre = (2.0 * n - 1.0) / 2.0;
       for (int k = 0; k < n; ++k) {
         const double z = (k - centre) / sigma_steps;
@@ -358,7 +343,7 @@ void SofParams::validate(const std::string& where) const {
   check_positive(b, where, "b");
   check_positive(bo, where, "bo");
   check(std::isfinite(anisotropy_lambda) && anisotropy_lambda >= 0.0 && anisotropy_lambda <= 1.0,
-        where, "anisotropy_lambda = " + fmt(anisotropy_lambda) + " must be in [0, 1]");
+        where, "anisotropy_lambda = " + format_number(anisotropy_lambda) + " must be in [0, 1]");
   check_non_negative(field_obstacle_radius_m, where, "field_obstacle_radius_m");
   check_non_negative(point_obstacle_gain, where, "point_obstacle_gain");
 }
@@ -433,7 +418,7 @@ void ZanParams::validate(const std::string& where) const {
   check_positive(b_z, where, "b_z");
   check_positive(b_zo, where, "b_zo");
   check(std::isfinite(anisotropy_lambda) && anisotropy_lambda >= 0.0 && anisotropy_lambda <= 1.0,
-        where, "anisotropy_lambda = " + fmt(anisotropy_lambda) + " must be in [0, 1]");
+        where, "anisotropy_lambda = " + format_number(anisotropy_lambda) + " must be in [0, 1]");
   check_positive(min_collision_time_s, where, "min_collision_time_s");
   check_non_negative(field_obstacle_radius_m, where, "field_obstacle_radius_m");
   check_non_negative(point_obstacle_gain, where, "point_obstacle_gain");
@@ -529,7 +514,7 @@ void KaraParams::validate(const std::string& where) const {
   check_non_negative(safe_distance_m, where, "safe_distance_m");
   check_non_negative(field_obstacle_radius_m, where, "field_obstacle_radius_m");
   check(std::isfinite(point_obstacle_shrink_m), where,
-        "point_obstacle_shrink_m = " + fmt(point_obstacle_shrink_m) + " must be finite");
+        "point_obstacle_shrink_m = " + format_number(point_obstacle_shrink_m) + " must be finite");
   check_non_negative(overlap_obstacle_time_s, where, "overlap_obstacle_time_s");
 }
 

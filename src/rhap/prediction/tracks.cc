@@ -11,7 +11,6 @@ namespace {
 
 constexpr double kTimeSlack_s = 1e-9;  // end-point tolerance of resampling times
 
-std::string fmt(double v) { return format_number(v); }
 }  // namespace
 
 void TrackParams::validate(const std::string& where) const {
@@ -20,7 +19,7 @@ void TrackParams::validate(const std::string& where) const {
   positive(window_s, "window_s");
   positive(velocity_window_s, "velocity_window_s");
   check(!std::isnan(velocity_time_constant_s) && velocity_time_constant_s > 0.0, where,
-        "velocity_time_constant_s = " + fmt(velocity_time_constant_s) +
+        "velocity_time_constant_s = " + format_number(velocity_time_constant_s) +
             " must be > 0 (+inf for an unweighted fit)");
   check(min_velocity_samples >= 2, where,
         "min_velocity_samples = " + std::to_string(min_velocity_samples) + " must be >= 2");
@@ -36,22 +35,22 @@ TrackHistory::TrackHistory(TrackParams params, int id) : params_(params), id_(id
 
 bool TrackHistory::add(double t_s, const Vec2& p_m) {
   const std::string where = "TrackHistory::add (track " + std::to_string(id_) + ")";
-  check(std::isfinite(t_s), where, "timestamp " + fmt(t_s) + " is not finite");
+  check(std::isfinite(t_s), where, "timestamp " + format_number(t_s) + " is not finite");
   check(std::isfinite(p_m.x()) && std::isfinite(p_m.y()), where,
-        "position at t = " + fmt(t_s) + " s is not finite");
+        "position at t = " + format_number(t_s) + " s is not finite");
   if (!samples_.empty()) {
     const TrackSample& last = samples_.back();
     if (std::abs(t_s - last.t_s) <= params_.duplicate_time_tolerance_s) {
       const double moved = (p_m - last.p_m).norm();
       check(moved <= params_.duplicate_position_tolerance_m, where,
-            "two different positions for t = " + fmt(t_s) + " s (" + fmt(moved) +
-                " m apart); one position per timestamp is allowed");
+            "two different positions for t = " + format_number(t_s) + " s (" +
+                format_number(moved) + " m apart); one position per timestamp is allowed");
       ++duplicates_ignored_;
       return false;
     }
     check(t_s > last.t_s, where,
-          "timestamp " + fmt(t_s) + " s is older than the latest " + fmt(last.t_s) +
-              " s; samples must arrive in increasing time");
+          "timestamp " + format_number(t_s) + " s is older than the latest " +
+              format_number(last.t_s) + " s; samples must arrive in increasing time");
   }
   samples_.push_back({t_s, p_m});
   prune(t_s);
@@ -115,7 +114,8 @@ VelocityEstimate TrackHistory::velocity() const {
 bool TrackHistory::position_at(double t_s, Vec2* p_m, std::string* why) const {
   const double t0 = samples_.front().t_s, t1 = samples_.back().t_s;
   if (t_s < t0 - kTimeSlack_s || t_s > t1 + kTimeSlack_s) {
-    *why = "t = " + fmt(t_s) + " s is outside the history [" + fmt(t0) + ", " + fmt(t1) + "] s";
+    *why = "t = " + format_number(t_s) + " s is outside the history [" + format_number(t0) + ", " +
+           format_number(t1) + "] s";
     return false;
   }
   // First sample at or after t.
@@ -129,8 +129,8 @@ bool TrackHistory::position_at(double t_s, Vec2* p_m, std::string* why) const {
   const auto lo = std::prev(hi);
   const double gap = hi->t_s - lo->t_s;
   if (gap > params_.max_gap_s) {
-    *why = "a gap of " + fmt(gap) + " s (from t = " + fmt(lo->t_s) +
-           " s) exceeds max_gap_s = " + fmt(params_.max_gap_s);
+    *why = "a gap of " + format_number(gap) + " s (from t = " + format_number(lo->t_s) +
+           " s) exceeds max_gap_s = " + format_number(params_.max_gap_s);
     return false;
   }
   const double u = (t_s - lo->t_s) / gap;
@@ -141,7 +141,7 @@ bool TrackHistory::position_at(double t_s, Vec2* p_m, std::string* why) const {
 ResampledTrack TrackHistory::resample(double t_end_s, double dt_s, int count) const {
   const std::string where = "TrackHistory::resample (track " + std::to_string(id_) + ")";
   check(std::isfinite(t_end_s), where, "t_end_s is not finite");
-  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + fmt(dt_s) + " must be > 0");
+  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + format_number(dt_s) + " must be > 0");
   check(count >= 1, where, "count = " + std::to_string(count) + " must be >= 1");
   ResampledTrack out;
   if (samples_.empty()) {
@@ -167,7 +167,7 @@ ResampledTrack TrackHistory::resample(double t_end_s, double dt_s, int count) co
 ResampledTrack TrackHistory::resample_available(double t_end_s, double dt_s, int max_count) const {
   const std::string where = "TrackHistory::resample_available (track " + std::to_string(id_) + ")";
   check(std::isfinite(t_end_s), where, "t_end_s is not finite");
-  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + fmt(dt_s) + " must be > 0");
+  check(std::isfinite(dt_s) && dt_s > 0.0, where, "dt_s = " + format_number(dt_s) + " must be > 0");
   check(max_count >= 1, where, "max_count = " + std::to_string(max_count) + " must be >= 1");
   ResampledTrack out;
   if (samples_.empty()) {

@@ -28,12 +28,8 @@ RobotResponse parse_robot_response(const std::string& name) {
 
 void WalkerParams::validate() const {
   const std::string where = "WalkerParams";
-  const auto positive = [&](double v, const char* what) {
-    check(std::isfinite(v) && v > 0.0, where, std::string(what) + " must be finite and > 0");
-  };
-  const auto non_negative = [&](double v, const char* what) {
-    check(std::isfinite(v) && v >= 0.0, where, std::string(what) + " must be finite and >= 0");
-  };
+  const auto positive = [&](double v, const char* what) { check_positive(v, where, what); };
+  const auto non_negative = [&](double v, const char* what) { check_non_negative(v, where, what); };
   positive(speed_min_mps, "speed_min_mps");
   check(std::isfinite(speed_max_mps) && speed_max_mps >= speed_min_mps, where,
         "speed_max_mps must be >= speed_min_mps");
