@@ -37,6 +37,7 @@ add_subdirectory(src)
 add_subdirectory(bench)  # the baselines library is used by tests and the CLI too
 if(RHAP_BUILD_APPS)
   add_subdirectory(apps/rhap)
+  add_subdirectory(examples/driver)  # the pipeline on a recorded RGB-D log, without sim
 endif()
 if(RHAP_BUILD_TESTS)
   enable_testing()

@@ -49,6 +49,7 @@ struct SimOptions {
   std::string backend = "truth";
   int detect_every = 1;
   double camera_hz = 10.0;
+  std::string record_frames;  // rgbd, one run: write its camera frames here
   std::string html;
   std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
 };
@@ -155,6 +156,9 @@ int run_sim(const SimOptions& o) {
   std::vector<sim::Sensing> sensings = {sim::parse_sensing(o.sensing)};
   if (sensings[0] == sim::Sensing::kRgbd) sensings = {sim::Sensing::kOracle, sim::Sensing::kRgbd};
   if (sensings.size() > 1) perception::make_segmenter(o.backend);  // fail early, clearly
+  if (!o.record_frames.empty())
+    check(sensings.size() > 1 && scenarios.size() == 1 && modes.size() == 1 && o.seeds == 1,
+          "--record-frames", "needs --sensing rgbd and exactly one scenario, method and seed");
   std::vector<Task> tasks;
   for (size_t i = 0; i < scenarios.size(); ++i)
     for (pipeline::PredictionMode mode : modes)
@@ -181,6 +185,7 @@ int run_sim(const SimOptions& o) {
       ep.backend = o.backend;
       ep.detect_every = o.detect_every;
       ep.camera_hz = o.camera_hz;
+      if (task.sensing == sim::Sensing::kRgbd) ep.record_frames_dir = o.record_frames;
       try {
         results[t] = sim::run_episode(scenarios[task.scenario], task.mode,
                                       static_cast<uint64_t>(o.first_seed + task.k), ep);
@@ -348,6 +353,9 @@ Command add_sim(CLI::App& root) {
       ->capture_default_str();
   app->add_option("--detect-every", o->detect_every, "rgbd: segment every N-th camera frame")
       ->capture_default_str();
+  app->add_option("--record-frames", o->record_frames,
+                  "rgbd, one run: also write its camera frames and robot states to this folder "
+                  "(frames.csv + PNGs; replay with rhap_driver)");
   app->add_option("--camera-hz", o->camera_hz, "rgbd: camera frames per second")
       ->capture_default_str();
   app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");

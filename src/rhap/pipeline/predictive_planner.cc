@@ -29,6 +29,16 @@ PredictionMode parse_prediction_mode(const std::string& name) {
   throw Error("prediction mode '" + name + "' is unknown; use none, cvm, rhap or true-future");
 }
 
+PipelineParams PipelineParams::hsr_among_people() {
+  PipelineParams pp;
+  pp.planner.planner = planning::PlannerParams::rhap_hsr();
+  pp.predictor.velocity_steps = 2;
+  pp.predictor.min_speed_mps = 0.25;
+  pp.predictor.max_goal_bearing_rad = M_PI / 2;
+  pp.predictor.use_robot = false;
+  return pp;
+}
+
 void PipelineParams::validate() const {
   const std::string where = "PipelineParams";
   composite.validate();
@@ -72,6 +82,11 @@ void PredictivePlanner::observe(const std::vector<PersonObservation>& observatio
       it = tracks_.emplace(o.id, prediction::TrackHistory(params_.tracks, o.id)).first;
     it->second.add(o.t_s, o.position_m);
   }
+}
+
+void PredictivePlanner::observe(const FrontEndStep& step) {
+  if (step.map_changed) update_map(step.static_field, step.floor_field);
+  observe(step.observations);
 }
 
 void PredictivePlanner::set_true_futures(distance::Predictions futures, std::vector<int> ids) {

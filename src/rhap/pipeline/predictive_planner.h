@@ -19,6 +19,8 @@
 
 #include "rhap/distance/composite.h"
 #include "rhap/distance/grid_field.h"
+#include "rhap/pipeline/observation.h"
+#include "rhap/pipeline/rgbd_front_end.h"
 #include "rhap/planning/receding_horizon.h"
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/prediction/tracks.h"
@@ -39,13 +41,14 @@ struct PipelineParams {
   int observation_steps = 8;      // ... and length (3.2 s)
   double forget_after_s = 2.0;    // a person not seen for this long is dropped (release: 2 s)
   planning::RecedingHorizonParams planner;
+  // The HSR among walking people from perceived positions (what rhap sim and examples/driver
+  // run): the rhap_hsr planner preset; people's velocity over two observation steps and slower
+  // than 0.25 m/s standing (perceived positions are noisy: a still person's noise alone reads
+  // ~0.1 m/s over one 0.4 s step); goals more than 90° off a person's heading not candidates
+  // (someone who stopped at one goal, the only other behind them); no robot factor (people like
+  // the paper's participants do not step around the robot, docs/results.md).
+  static PipelineParams hsr_among_people();
   void validate() const;
-};
-
-struct PersonObservation {
-  int id = 0;
-  double t_s = 0.0;
-  Vec2 position_m = Vec2::Zero();
 };
 
 struct CycleReport {
@@ -70,6 +73,9 @@ class PredictivePlanner {
   }
   // Person detections (any order of ids; per id increasing times, see TrackHistory).
   void observe(const std::vector<PersonObservation>& observations);
+  // What the camera front end made of a frame: its new static map (when it changed), then its
+  // people.
+  void observe(const FrontEndStep& step);
   // A new static map (e.g. perception/static_map.h after a frame): the 3-D field for the planner
   // and the 2-D floor field for the predictor. rhap::Error when either is null.
   void update_map(std::shared_ptr<const distance::DistanceField3> static_field,

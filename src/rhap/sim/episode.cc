@@ -12,8 +12,8 @@
 #include "rhap/distance/primitives.h"
 #include "rhap/gp/se2.h"
 #include "rhap/grid/collapse.h"
-#include "rhap/perception/person_perception.h"
-#include "rhap/perception/static_map.h"
+#include "rhap/io/rgbd_sequence.h"
+#include "rhap/pipeline/rgbd_front_end.h"
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/sim/perception_eval.h"
 #include "rhap/sim/rgbd_renderer.h"
@@ -132,17 +132,8 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
               format_number(d - robot->spheres()[s].radius_m) + " m)");
   }
 
-  pipeline::PipelineParams pp;
+  pipeline::PipelineParams pp = pipeline::PipelineParams::hsr_among_people();
   pp.mode = mode;
-  pp.planner.planner = planning::PlannerParams::rhap_hsr();
-  // Perceived positions are noisy (σ = perception_noise_m): estimate the person's velocity over
-  // two observation steps, and treat slower than 0.25 m/s as standing (a still person's noise
-  // alone reads ~0.1 m/s over one 0.4 s step).
-  pp.predictor.velocity_steps = 2;
-  pp.predictor.min_speed_mps = 0.25;
-  // A goal behind the person (more than 90° off their heading) is not where they are going; it
-  // happens when they stop at one goal and the only other lies behind them.
-  pp.predictor.max_goal_bearing_rad = M_PI / 2;
   // Simulated runs charge re-plans by a fixed cost model: the same seed gives the same run on an
   // idle and on a loaded machine.
   pp.planner.budget_clock = planning::BudgetClock::kModel;
@@ -187,28 +178,26 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   constexpr double kGhostDistance_m = 0.15;
   const bool rgbd = ep.sensing == Sensing::kRgbd;
   std::unique_ptr<RenderWorld> render_world;
-  std::unique_ptr<perception::PersonPerception> person_perception;
+  std::unique_ptr<pipeline::RgbdFrontEnd> front_end;
+  std::unique_ptr<io::RgbdSequenceWriter> frame_log;
   const perception::PinholeIntrinsics camera_intrinsics = perception::xtion_640x480();
   PeopleAnimator animator;
   double next_frame = 0.0;
   std::vector<double> perception_ms, map_ms;
-  std::unique_ptr<perception::StaticMap> static_map;
   if (rgbd) {
     check(ep.camera_hz > 0.0 && std::isfinite(ep.camera_hz), "episode params",
           "camera_hz must be > 0");
     render_world = std::make_unique<RenderWorld>(render_world_from_scene(sc.scene));
-    perception::PersonPerceptionParams pparams;
-    pparams.detect_every = ep.detect_every;
-    person_perception = std::make_unique<perception::PersonPerception>(
-        perception::make_segmenter(ep.backend), pparams);
-    if (ep.map_from_camera) {
-      perception::StaticMapParams mp;
-      mp.geometry = occ.geometry();
-      // Floor returns reach ±5 cm at 4 m (2σ of the depth noise): below 0.12 m is floor.
-      mp.cloud.floor_height_m = 0.12;
-      static_map = std::make_unique<perception::StaticMap>(mp);
-      static_map->seed(occ);
-    }
+    pipeline::FrontEndParams fp;
+    fp.perception.detect_every = ep.detect_every;
+    fp.map_from_camera = ep.map_from_camera;
+    fp.map.geometry = occ.geometry();
+    // Floor returns reach ±5 cm at 4 m (2σ of the depth noise): below 0.12 m is floor.
+    fp.map.cloud.floor_height_m = 0.12;
+    front_end =
+        std::make_unique<pipeline::RgbdFrontEnd>(perception::make_segmenter(ep.backend), fp, &occ);
+    if (!ep.record_frames_dir.empty())
+      frame_log = std::make_unique<io::RgbdSequenceWriter>(ep.record_frames_dir);
   }
 
   VecX q = sc.start_q, v = VecX::Zero(8);
@@ -253,36 +242,33 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         const perception::RgbdFrame frame = render(
             *render_world, bodies, camera_intrinsics, perception::hsr_head_camera_pose(q, ep.head),
             t, RenderParams{}, seed * 1000003ull + static_cast<uint64_t>(m.camera_frames));
-        const perception::PerceptionStep step =
-            person_perception->process(frame, static_map != nullptr);
-        if (static_map && step.static_depth) {
-          const perception::StaticMapUpdateReport u =
-              static_map->integrate(frame, *step.static_depth);
-          map_ms.push_back(u.total_ms);
+        if (frame_log) frame_log->add(frame, q);
+        const pipeline::FrontEndStep step = front_end->process(frame);
+        if (step.map_update) {
+          map_ms.push_back(step.map_update->total_ms);
           ++m.map_frames;
-          if (u.filtered_flips > 0) {
-            int64_t spurious = 0, missing = 0;
-            const auto& mapped = static_map->occupancy();
-            const auto& true_sdf = static_field->values();
-            for (int64_t i = 0; i < occ.count(); ++i) {
-              spurious += mapped[i] && true_sdf[i] > kGhostDistance_m;
-              missing += !mapped[i] && occ[i];
-            }
-            m.map_spurious_voxels_max = std::max(m.map_spurious_voxels_max, spurious);
-            m.map_missing_voxels_max = std::max(m.map_missing_voxels_max, missing);
-            pipe.update_map(static_map->shared_sdf_field(), static_map->shared_floor_field());
-          }
         }
+        if (step.map_changed) {
+          int64_t spurious = 0, missing = 0;
+          const auto& mapped = front_end->static_map()->occupancy();
+          const auto& true_sdf = static_field->values();
+          for (int64_t i = 0; i < occ.count(); ++i) {
+            spurious += mapped[i] && true_sdf[i] > kGhostDistance_m;
+            missing += !mapped[i] && occ[i];
+          }
+          m.map_spurious_voxels_max = std::max(m.map_spurious_voxels_max, spurious);
+          m.map_missing_voxels_max = std::max(m.map_missing_voxels_max, missing);
+        }
+        pipe.observe(step);
         ++m.camera_frames;
-        perception_ms.push_back(step.segment_ms + step.localize_ms + step.track_ms);
-        for (const perception::PersonTrack& tr : step.tracks)
-          obs.push_back({tr.id, t, tr.position_m});
+        const perception::PerceptionStep& ps = step.perception;
+        perception_ms.push_back(ps.segment_ms + ps.localize_ms + ps.track_ms);
         // How often a locatable person was reported (a track within 0.5 m).
         const std::set<int> locatable = locatable_people(frame, 300);
         for (size_t b = 0; b < bodies.size(); ++b) {
           if (!locatable.count(bodies[b].id)) continue;
           ++m.person_frames_visible;
-          for (const perception::PersonTrack& tr : step.tracks)
+          for (const perception::PersonTrack& tr : ps.tracks)
             if ((tr.position_m - bodies[b].position_m).norm() <= 0.5) {
               ++m.person_frames_reported;
               break;

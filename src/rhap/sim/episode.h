@@ -66,6 +66,9 @@ struct EpisodeParams {
   bool people_see_whole_robot = true;  // people give way to every body sphere (false: base disc)
   double robot_footprint_m = 0.3;      // radius of the base disc (people_see_whole_robot false)
   bool record = false;                 // keep frames for the replay
+  // kRgbd: also write every rendered camera frame, with the robot's configuration, to this folder
+  // (io/rgbd_sequence.h; empty: none), a log a robot driver can replay (examples/driver/).
+  std::string record_frames_dir;
   double record_period_s = 0.2;
 };
 
