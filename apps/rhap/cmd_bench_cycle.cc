@@ -11,6 +11,7 @@
 #include "rhap/core/timer.h"
 #include "rhap/io/scenario.h"
 #include "rhap/sim/episode.h"
+#include "rhap/sim/experiment.h"
 
 namespace rhap::cli {
 namespace {
@@ -20,15 +21,16 @@ struct CycleBenchOptions {
   int candidates = 4;
   int threads = 2;
   bool json = false;
-  std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
+  std::string scenario_dir;  // empty: sim::scenario_dirs()
 };
 
 int run_bench_cycle(const CycleBenchOptions& o) {
   check(o.seeds >= 1, "--seeds", "must be >= 1");
   check(o.candidates >= 1, "--candidates", "must be >= 1");
   check(o.threads >= 1, "--threads", "must be >= 1");
-  const std::vector<std::string> names = {"change_of_places", "change_of_places_obstacle",
-                                          "multi_goal", "narrow_passage", "half_wall"};
+  const std::vector<std::string>& names = sim::paper_scenarios();
+  const std::vector<std::string> dirs =
+      o.scenario_dir.empty() ? sim::scenario_dirs() : std::vector<std::string>{o.scenario_dir};
   struct Variant {
     std::string name;
     int candidates, threads;
@@ -41,7 +43,7 @@ int run_bench_cycle(const CycleBenchOptions& o) {
   std::vector<std::vector<double>> all(variants.size());
   ScopedThreads one(1);
   for (const std::string& name : names) {
-    const io::Scenario sc = io::read_scenario(o.scenario_dir + "/" + name + ".yaml");
+    const io::Scenario sc = io::read_scenario(sim::find_scenario(name, dirs));
     for (size_t v = 0; v < variants.size(); ++v) {
       std::vector<double> ms;
       for (int seed = 0; seed < o.seeds; ++seed) {
@@ -105,8 +107,8 @@ Command add_bench_cycle(CLI::App& root) {
   app->add_option("--seeds", o->seeds, "runs per scenario and variant")->capture_default_str();
   app->add_option("--candidates", o->candidates, "K")->capture_default_str();
   app->add_option("--threads", o->threads, "threads for the K candidates")->capture_default_str();
-  app->add_option("--scenarios-dir", o->scenario_dir, "where the scenarios are")
-      ->capture_default_str();
+  app->add_option("--scenarios-dir", o->scenario_dir,
+                  "where the scenarios are (default: as rhap sim looks them up)");
   app->add_flag("--json", o->json, "print JSON");
   return {app, [o] { return run_bench_cycle(*o); }};
 }

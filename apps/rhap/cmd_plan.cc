@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "config_sections.h"
 #include "parse_vector.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
@@ -24,7 +25,7 @@ namespace rhap::cli {
 namespace {
 
 struct PlanOptions {
-  std::string scene, robot, spheres, start, goal, preset = "default", csv, png;
+  std::string scene, robot, spheres, start, goal, preset = "default", csv, png, config;
   std::optional<double> time_s;  // --time (unset: the scene's total_time_s)
   std::optional<int> states;     // --states (unset: the scene's, else 20)
   bool json = false;
@@ -96,8 +97,10 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
         distance::GridDistanceField3::from_occupancy(occ));
     if (!o.png.empty()) *floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
   }
+  planning::PlannerParams params = planning::PlannerParams::preset(o.preset, robot->base_type());
+  apply_config(o.config, "planner", &params);
   const planning::Planner<D> planner(robot, std::make_shared<distance::StaticTimedField<D>>(field),
-                                     planning::PlannerParams::preset(o.preset, robot->base_type()));
+                                     params);
   return planner.plan(request);
 }
 
@@ -183,6 +186,8 @@ Command add_plan(CLI::App& root) {
       "support states including start and goal (default: the scene's, else 20)");
   app->add_option("--preset", o->preset, "planner settings: default, original, rhap, point2d")
       ->default_val("default");
+  app->add_option("--config", o->config,
+                  "YAML whose planner section overrides the preset (rhap config defaults planner)");
   app->add_option("--csv", o->csv, "write the support states to this CSV");
   app->add_option("--png", o->png, "draw the map, the field and the trajectory to this PNG");
   app->add_flag("--json", o->json, "print the result as JSON");

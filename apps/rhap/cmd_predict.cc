@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "config_sections.h"
 #include "dataset_input.h"
 #include "parse_vector.h"
 #include "plot.h"
@@ -40,6 +41,7 @@ struct EvalOptions {
   std::string protocol = "atlas";
   std::string sf_params = "default";
   std::string preset = "default";
+  std::string config;  // --config: its predictor section, over the preset
   int k = 3;
   double qc = 0.0;
   double min_goal_probability = -1.0, max_goal_bearing_deg = -1.0;
@@ -81,6 +83,7 @@ std::vector<double> parse_numbers(const std::string& s, const std::string& what)
 
 GpPredictorParams gp_params(const EvalOptions& o) {
   GpPredictorParams p = gp_predictor_preset(o.preset);
+  apply_config(o.config, "predictor", &p);
   if (o.qc > 0.0) p.qc = o.qc;
   if (o.min_goal_probability >= 0.0) p.intention.min_probability = o.min_goal_probability;
   if (o.max_goal_bearing_deg >= 0.0) p.max_goal_bearing_rad = o.max_goal_bearing_deg * M_PI / 180;
@@ -412,6 +415,9 @@ Command add_predict(CLI::App& root) {
                    "rhap parameters: default, or the paper's method as thor (Qc 0.05) or "
                    "oxford-ihm (Qc 0.2)")
       ->default_val("default");
+  eval->add_option("--config", o->config,
+                   "YAML whose predictor section overrides the preset for rhap and its ablations "
+                   "(rhap config defaults predictor); the single options below apply after it");
   eval->add_option("--k", o->k, "hypotheses scored by kADE / kFDE / NLL")->default_val(3);
   eval->add_option("--qc", o->qc, "override the rhap GP prior's Qc");
   eval->add_option("--min-goal-probability", o->min_goal_probability,

@@ -20,13 +20,10 @@
 #include "rhap/io/scenario.h"
 #include "rhap/perception/segmenter.h"
 #include "rhap/sim/episode.h"
-#include "sim_metrics.h"
+#include "rhap/sim/experiment.h"
 
 namespace rhap::cli {
 namespace {
-
-const std::vector<std::string> kScenarios = {"change_of_places", "change_of_places_obstacle",
-                                             "multi_goal", "narrow_passage", "half_wall"};
 
 struct SimOptions {
   std::vector<std::string> scenarios;
@@ -51,42 +48,11 @@ struct SimOptions {
   double camera_hz = 10.0;
   std::string record_frames;  // rgbd, one run: write its camera frames here
   std::string html;
-  std::string scenario_dir = std::string(RHAP_SOURCE_DIR) + "/examples/scenarios";
+  std::string scenario_dir;  // empty: sim::scenario_dirs()
 };
-
-std::string resolve(const std::string& name, const std::string& dir) {
-  if (std::filesystem::exists(name)) return name;
-  const std::string p = dir + "/" + name + ".yaml";
-  if (std::filesystem::exists(p)) return p;
-  std::string known;
-  for (const auto& s : kScenarios) known += " " + s;
-  throw Error("--scenario: '" + name + "' is neither a file nor a scenario in " + dir +
-              " (known:" + known + ")");
-}
-
-// The rgbd sensing columns of a row (perception and map quality).
-struct RgbdSummary {
-  int camera_frames = 0, person_frames_visible = 0, person_frames_reported = 0;
-  std::vector<double> perception_ms, map_ms;
-  int64_t map_spurious_max = 0, map_missing_max = 0;
-};
-
-double med(std::vector<double> v) { return v.empty() ? NAN : median(v); }
-
-nlohmann::json row_json(const RunSummary& s, const RgbdSummary& g) {
-  nlohmann::json j = s.json(true);
-  j["camera_frames"] = g.camera_frames;
-  j["visible_people_reported_fraction"] =
-      g.person_frames_visible ? double(g.person_frames_reported) / g.person_frames_visible : NAN;
-  j["perception_median_ms"] = med(g.perception_ms);
-  j["map_update_median_ms"] = med(g.map_ms);
-  j["map_spurious_voxels_max"] = g.map_spurious_max;
-  j["map_missing_voxels_max"] = g.map_missing_max;
-  return j;
-}
 
 // Collisions and forced yields per method per scenario, as grouped bars.
-void write_outcome_plot(const std::string& path, const std::vector<RunSummary>& rows,
+void write_outcome_plot(const std::string& path, const std::vector<sim::RunSummary>& rows,
                         const std::string& people) {
   std::vector<std::string> groups, methods;
   for (const auto& r : rows) {
@@ -111,7 +77,7 @@ void write_outcome_plot(const std::string& path, const std::vector<RunSummary>& 
 
 int run_sim(const SimOptions& o) {
   std::vector<std::string> names = o.scenarios;
-  if (o.all) names = kScenarios;
+  if (o.all) names = sim::paper_scenarios();
   check(!names.empty(), "rhap sim", "pass --scenario NAME|FILE (repeatable) or --all");
   check(o.seeds >= 1, "--seeds", "must be >= 1");
   std::vector<pipeline::PredictionMode> modes;
@@ -122,7 +88,9 @@ int run_sim(const SimOptions& o) {
     modes = {pipeline::parse_prediction_mode(o.method)};
   }
   std::vector<io::Scenario> scenarios;
-  for (const auto& n : names) scenarios.push_back(io::read_scenario(resolve(n, o.scenario_dir)));
+  const std::vector<std::string> dirs =
+      o.scenario_dir.empty() ? sim::scenario_dirs() : std::vector<std::string>{o.scenario_dir};
+  for (const auto& n : names) scenarios.push_back(io::read_scenario(sim::find_scenario(n, dirs)));
   const sim::RobotResponse people =
       o.people_ignore_robot ? sim::RobotResponse::kIgnore : sim::parse_robot_response(o.people);
   check(std::isfinite(o.yield_distance_m) && o.yield_distance_m > 0.05, "--yield-distance",
@@ -139,161 +107,51 @@ int run_sim(const SimOptions& o) {
   check(std::isfinite(o.camera_hz) && o.camera_hz > 0, "--camera-hz", "must be > 0");
   check_output_folder(o.html, "--html");
   check_output_folder(o.plot, "--plot");
-  std::vector<RunSummary> rows;
-  std::vector<RgbdSummary> rgbd_rows;
-  std::vector<sim::EpisodeResult> recorded;
-  nlohmann::json run_rows = nlohmann::json::array();
-  int done = 0;
-  Stopwatch clock;
-  // Every (scenario, method, seed) run is independent: run them on `jobs` threads, then
-  // aggregate in a fixed order (the table does not depend on the thread count).
-  struct Task {
-    size_t scenario;
-    pipeline::PredictionMode mode;
-    sim::Sensing sensing;
-    int k;
-  };
-  std::vector<sim::Sensing> sensings = {sim::parse_sensing(o.sensing)};
-  if (sensings[0] == sim::Sensing::kRgbd) sensings = {sim::Sensing::kOracle, sim::Sensing::kRgbd};
-  if (sensings.size() > 1) perception::make_segmenter(o.backend);  // fail early, clearly
-  if (!o.record_frames.empty())
-    check(sensings.size() > 1 && scenarios.size() == 1 && modes.size() == 1 && o.seeds == 1,
-          "--record-frames", "needs --sensing rgbd and exactly one scenario, method and seed");
-  std::vector<Task> tasks;
-  for (size_t i = 0; i < scenarios.size(); ++i)
-    for (pipeline::PredictionMode mode : modes)
-      for (sim::Sensing sensing : sensings)
-        for (int k = 0; k < o.seeds; ++k) tasks.push_back({i, mode, sensing, k});
-  const int total = static_cast<int>(tasks.size());
-  std::vector<sim::EpisodeResult> results(tasks.size());
-  std::atomic<size_t> next{0};
-  std::mutex report;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (size_t t = next++; t < tasks.size(); t = next++) {
-      const Task& task = tasks[t];
-      sim::EpisodeParams ep;
-      ep.record = !o.html.empty() && task.k == 0;
-      ep.people = people;
-      ep.yield_distance_m = o.yield_distance_m;
-      ep.candidates = o.candidates;
-      ep.radius_growth_mps = o.radius_growth_mps;
-      ep.speed_prior.full_history_s = o.speed_prior_s;
-      ep.planning_person_radius_m = o.person_radius_m;
-      ep.predictor_robot_factor = o.robot_factor;
-      ep.sensing = task.sensing;
-      ep.backend = o.backend;
-      ep.detect_every = o.detect_every;
-      ep.camera_hz = o.camera_hz;
-      if (task.sensing == sim::Sensing::kRgbd) ep.record_frames_dir = o.record_frames;
-      try {
-        results[t] = sim::run_episode(scenarios[task.scenario], task.mode,
-                                      static_cast<uint64_t>(o.first_seed + task.k), ep);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report);
-        if (!failure) failure = std::current_exception();
-        next = tasks.size();
-        return;
-      }
-      std::lock_guard<std::mutex> lock(report);
-      const sim::EpisodeResult& r = results[t];
-      ++done;
-      std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "
-                << r.method << ", " << sim::to_string(task.sensing) << ", seed " << r.seed << ": "
-                << (r.metrics.collisions ? "COLLISION" : "no collision") << ", "
-                << (r.metrics.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
-    }
-  };
-  const int jobs = std::max(
-      1, std::min<int>(o.jobs > 0 ? o.jobs : num_threads(), static_cast<int>(tasks.size())));
-  ScopedThreads one_thread_each(1);  // the runs are the parallelism
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
-  for (size_t t = 0; t < tasks.size(); ++t) {
-    sim::EpisodeResult& r = results[t];
-    const std::string sensing = sim::to_string(tasks[t].sensing);
-    if (rows.empty() || rows.back().scenario != r.scenario || rows.back().method != r.method ||
-        rows.back().sensing != sensing) {
-      rows.emplace_back();
-      rgbd_rows.emplace_back();
-      rows.back().scenario = r.scenario;
-      rows.back().method = r.method;
-      rows.back().sensing = sensing;
-    }
-    const sim::EpisodeMetrics& m = r.metrics;
-    rows.back().runs.push_back(m);
-    RgbdSummary& g = rgbd_rows.back();
-    g.camera_frames += m.camera_frames;
-    g.person_frames_visible += m.person_frames_visible;
-    g.person_frames_reported += m.person_frames_reported;
-    if (m.camera_frames) g.perception_ms.push_back(m.perception_median_ms);
-    if (m.map_frames) g.map_ms.push_back(m.map_median_ms);
-    g.map_spurious_max = std::max(g.map_spurious_max, m.map_spurious_voxels_max);
-    g.map_missing_max = std::max(g.map_missing_max, m.map_missing_voxels_max);
-    nlohmann::json run = {
-        {"scenario", r.scenario}, {"method", r.method}, {"sensing", sensing}, {"seed", r.seed}};
-    run.update(run_metrics_json(m, false));
-    run_rows.push_back(std::move(run));
-    if (!r.frames.empty()) recorded.push_back(std::move(r));
+  sim::ExperimentParams ep;
+  ep.scenarios = scenarios;
+  ep.modes = modes;
+  ep.sensings = {sim::parse_sensing(o.sensing)};
+  if (ep.sensings[0] == sim::Sensing::kRgbd) {
+    ep.sensings = {sim::Sensing::kOracle, sim::Sensing::kRgbd};
+    perception::make_segmenter(o.backend);  // fail early, clearly
   }
-  std::cerr << "\nrhap sim: " << total << " runs in " << clock.elapsed_ms() / 1000.0 << " s\n";
+  ep.seeds = o.seeds;
+  ep.first_seed = o.first_seed;
+  ep.jobs = o.jobs;
+  ep.record_first_seed = !o.html.empty();
+  ep.record_frames_dir = o.record_frames;
+  sim::EpisodeParams& e = ep.episode;
+  e.people = people;
+  e.yield_distance_m = o.yield_distance_m;
+  e.candidates = o.candidates;
+  e.radius_growth_mps = o.radius_growth_mps;
+  e.speed_prior.full_history_s = o.speed_prior_s;
+  e.planning_person_radius_m = o.person_radius_m;
+  e.predictor_robot_factor = o.robot_factor;
+  e.backend = o.backend;
+  e.detect_every = o.detect_every;
+  e.camera_hz = o.camera_hz;
+  ep.progress = [](const sim::EpisodeResult& r, sim::Sensing sensing, int done, int total) {
+    std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "
+              << r.method << ", " << sim::to_string(sensing) << ", seed " << r.seed << ": "
+              << (r.metrics.collisions ? "COLLISION" : "no collision") << ", "
+              << (r.metrics.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
+  };
+  const sim::ExperimentResult result = sim::run_experiment(ep);
+  std::cerr << "\nrhap sim: " << result.runs.size() << " runs in " << result.wall_s << " s\n";
   if (o.json) {
-    nlohmann::json j;
-    j["seeds"] = o.seeds;
-    j["people"] = sim::to_string(people);
-    for (size_t i = 0; i < rows.size(); ++i) j["rows"].push_back(row_json(rows[i], rgbd_rows[i]));
-    j["runs"] = run_rows;  // per run, without timing: reproducible from the seeds
-    std::cout << j.dump(2) << "\n";
+    std::cout << sim::to_json(result, ep).dump(2) << "\n";
   } else {
-    std::string current;
-    std::printf("\npeople: %s (yield distance %.2f m), %d candidates per re-plan\n",
-                sim::to_string(people), o.yield_distance_m, o.candidates);
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const RunSummary& s = rows[i];
-      const RgbdSummary& g = rgbd_rows[i];
-      if (s.scenario != current) {
-        current = s.scenario;
-        std::printf("\n%s (%d seeds)\n", current.c_str(), o.seeds);
-        std::printf(
-            "  method       sensing  collisions (runs) r→p/p→r  forced yields (runs)  goal   "
-            "t_goal s  min clear m (median)  mean dist m  intimate  path m  irreg rad/m  "
-            "evasions  stops  cycle ms med / p99\n");
-      }
-      const nlohmann::json r = row_json(s, g);
-      std::printf(
-          "  %-11s  %-7s  %4d (%2d/%2d)     %3d/%-3d  %4d (%2d/%2d)         %3.0f%%  %7.1f   "
-          "%6.2f (%5.2f)        %6.2f     %5.1f%%  %6.2f  %7.2f      %6d  %5d  %6.2f / %6.2f\n",
-          s.method.c_str(), s.sensing.c_str(), r["collisions"].get<int>(),
-          r["runs_with_collision"].get<int>(), r["runs"].get<int>(),
-          r["robot_into_person"].get<int>(), r["person_into_robot"].get<int>(),
-          r["forced_yields"].get<int>(), r["runs_with_forced_yield"].get<int>(),
-          r["runs"].get<int>(), 100.0 * r["goal_reached_fraction"].get<double>(),
-          r["time_to_goal_median_s"].get<double>(), r["min_person_clearance_m"].get<double>(),
-          r["median_min_person_clearance_m"].get<double>(),
-          r["mean_person_distance_m"].get<double>(), 100.0 * r["intimate_share"].get<double>(),
-          r["path_length_median_m"].get<double>(), r["path_irregularity_rad_per_m"].get<double>(),
-          r["evasions"].get<int>(), r["stops"].get<int>(), r["cycle_median_ms"].get<double>(),
-          r["cycle_p99_ms"].get<double>());
-      if (g.camera_frames)
-        std::printf(
-            "          rgbd: %d camera frames, visible people reported %.1f%%, perception %.1f ms "
-            "median; map update %.1f ms median, at most %lld spurious / %lld missing voxels\n",
-            g.camera_frames, 100.0 * r["visible_people_reported_fraction"].get<double>(),
-            r["perception_median_ms"].get<double>(), r["map_update_median_ms"].get<double>(),
-            static_cast<long long>(g.map_spurious_max), static_cast<long long>(g.map_missing_max));
-    }
+    std::cout << sim::format_table(result, ep);
   }
   if (!o.plot.empty()) {
-    write_outcome_plot(o.plot, rows, sim::to_string(people));
+    write_outcome_plot(o.plot, result.rows, sim::to_string(people));
     std::cerr << "rhap sim: wrote " << o.plot << "\n";
   }
   if (!o.html.empty()) {
     nlohmann::json summary = nlohmann::json::array();
-    for (size_t i = 0; i < rows.size(); ++i) summary.push_back(row_json(rows[i], rgbd_rows[i]));
-    write_replay_html(o.html, scenarios, recorded, summary);
+    for (const sim::RunSummary& r : result.rows) summary.push_back(r.json(true));
+    write_replay_html(o.html, scenarios, result.recorded, summary);
     std::cerr << "rhap sim: wrote " << o.html << "\n";
   }
   return 0;
@@ -317,8 +175,9 @@ Command add_sim(CLI::App& root) {
   app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
   app->add_option("--jobs", o->jobs, "runs in parallel (0 = all cores; 1 for timing)")
       ->default_val(0);
-  app->add_option("--scenarios-dir", o->scenario_dir, "where scenario names are looked up")
-      ->capture_default_str();
+  app->add_option("--scenarios-dir", o->scenario_dir,
+                  "where scenario names are looked up (default: $RHAP_SCENARIO_DIR, the installed "
+                  "share/rhap/scenarios, then the source tree's examples/scenarios)");
   app->add_option("--people", o->people,
                   "how people respond to the robot: yield-late (walk their route, only brake "
                   "for a robot in their way), give-way (also step around it) or ignore")

@@ -29,5 +29,6 @@ Command add_dataset(CLI::App& root);
 Command add_goals(CLI::App& root);
 Command add_sim(CLI::App& root);
 Command add_perceive(CLI::App& root);
+Command add_config(CLI::App& root);
 
 }  // namespace rhap::cli

@@ -7,7 +7,7 @@
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/collapse.h"
-#include "sim_metrics.h"
+#include "rhap/sim/run_summary.h"
 
 namespace rhap::cli {
 namespace {
@@ -58,8 +58,8 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
     run["scenario"] = r.scenario;
     run["method"] = r.method;
     run["seed"] = r.seed;
-    // The table's names (sim_metrics.h), NaN as -1 for the page.
-    run["metrics"] = run_metrics_json(r.metrics, true);
+    // The table's names (sim/run_summary.h), NaN as -1 for the page.
+    run["metrics"] = sim::run_metrics_json(r.metrics, true);
     for (auto& [k, v] : run["metrics"].items())
       if (v.is_number_float()) v = std::isfinite(v.get<double>()) ? r3(v.get<double>()) : -1.0;
     nlohmann::json frames = nlohmann::json::array();

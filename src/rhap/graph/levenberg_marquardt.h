@@ -38,6 +38,24 @@ struct LmParams {
   // absolute_error_tol = 0 and absolute_decrease_tol = 1e-5. GTSAM's lambdaUpperBound is 1e5.
   static LmParams gpmp2_original();
 
+  template <class V>
+  void visit(V& v) {
+    v.field("lambda_initial", lambda_initial, "λ₀, the damping of the first step");
+    v.field("lambda_factor", lambda_factor,
+            "λ·factor after a rejected step, λ/factor after an accepted one");
+    v.field("lambda_max", lambda_max, "give up (lambda_overflow) when λ would exceed this");
+    v.field("lambda_min", lambda_min, "λ never drops below this");
+    v.field("relative_error_tol", relative_error_tol, "converged: (prev − new)/prev below this");
+    v.field("absolute_error_tol", absolute_error_tol, "converged: the cost below this (0: off)");
+    v.field("absolute_decrease_tol", absolute_decrease_tol,
+            "converged: prev − new below this (0: off)");
+    v.field("max_iterations", max_iterations, "linearisations, each with its λ retries");
+    v.field("diagonal_damping", diagonal_damping, "D = diag(H) instead of I");
+    v.field("min_diagonal", min_diagonal, "lower clamp of diag(H) under diagonal damping");
+    v.choice("linear_solver", linear_solver, to_string, parse_linear_solver,
+             "auto, banded, sparse or dense");
+  }
+
   // Throws rhap::Error naming the field unless λ₀ > 0, lambda_factor > 1,
   // 0 ≤ lambda_min ≤ λ₀ ≤ lambda_max (all finite), tolerances finite and ≥ 0,
   // min_diagonal > 0 and max_iterations ≥ 1.

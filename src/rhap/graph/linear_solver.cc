@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rhap/core/error.h"
+
 namespace rhap::graph {
 
 const char* to_string(LinearSolverType type) {
@@ -17,6 +19,13 @@ const char* to_string(LinearSolverType type) {
       return "dense";
   }
   return "?";
+}
+
+LinearSolverType parse_linear_solver(const std::string& name) {
+  for (LinearSolverType t : {LinearSolverType::kAuto, LinearSolverType::kBanded,
+                             LinearSolverType::kSparse, LinearSolverType::kDense})
+    if (name == to_string(t)) return t;
+  throw Error("linear solver '" + name + "' is unknown; use auto, banded, sparse or dense");
 }
 
 void LinearSolver::prepare(const NormalEquations& ne, LinearSolverType type) {

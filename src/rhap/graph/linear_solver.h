@@ -21,6 +21,8 @@ enum class LinearSolverType {
   kDense,   // Eigen::LLT on the dense matrix
 };
 const char* to_string(LinearSolverType type);
+// "auto" | "banded" | "sparse" | "dense" (rhap::Error otherwise).
+LinearSolverType parse_linear_solver(const std::string& name);
 
 class LinearSolver {
  public:

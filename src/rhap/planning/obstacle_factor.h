@@ -16,6 +16,11 @@ namespace rhap::planning {
 struct ObstacleCostParams {
   double epsilon_m = 0.2;  // safety distance ε added to each sphere radius
   double sigma = 0.1;      // σ_obs of the isotropic noise over the sphere residuals
+  template <class V>
+  void visit(V& v) {
+    v.field("epsilon_m", epsilon_m, "safety distance ε added to each sphere radius");
+    v.field("sigma", sigma, "σ_obs of the obstacle hinges");
+  }
 };
 
 template <int D>

@@ -26,7 +26,7 @@ PlannerParams PlannerParams::original_release() {
 PlannerParams PlannerParams::rhap_hsr() {
   PlannerParams p = original_release();
   p.qc = 1e-3;
-  p.limit_threshold_m = 0.01;
+  p.limit_threshold = 0.01;
   p.lm.lambda_initial = 1.0;
   return p;
 }
@@ -60,7 +60,7 @@ void PlannerParams::validate() const {
   need(collision_check_inter >= 1, "collision_check_inter must be >= 1");
   need(std::isfinite(prior_sigma) && prior_sigma > 0, "prior_sigma must be > 0");
   need(std::isfinite(limit_sigma) && limit_sigma > 0, "limit_sigma must be > 0");
-  need(std::isfinite(limit_threshold_m) && limit_threshold_m >= 0, "limit threshold must be >= 0");
+  need(std::isfinite(limit_threshold) && limit_threshold >= 0, "limit threshold must be >= 0");
 }
 
 const char* to_string(PlanStatus s) {
@@ -143,12 +143,12 @@ graph::FactorGraph Planner<D>::build_graph(const PlanRequest& r) const {
   const robot::JointLimits& lim = robot_->limits();
   if (params_.velocity_limits && lim.velocity_max.allFinite()) {
     problem.velocity_limits({-lim.velocity_max, lim.velocity_max, params_.limit_sigma,
-                             params_.limit_threshold_m, params_.velocity_check_inter});
+                             params_.limit_threshold, params_.velocity_check_inter});
   }
   if (params_.position_limits &&
       (lim.lower.array().isFinite().any() || lim.upper.array().isFinite().any())) {
     problem.position_limits(
-        {lim.lower, lim.upper, params_.limit_sigma, params_.limit_threshold_m, 0});
+        {lim.lower, lim.upper, params_.limit_sigma, params_.limit_threshold, 0});
   }
   return problem.build();
 }

@@ -20,17 +20,18 @@
 namespace rhap::planning {
 
 struct PlannerParams {
-  double qc = 1.0;                  // isotropic power-spectral density Qc = qc·I of the GP prior
-  ObstacleCostParams obstacle;      // ε (epsilon_m) and σ_obs of the obstacle hinges
-  int check_inter = 0;              // GP-interpolated obstacle states per interval (0 = none)
-  double prior_sigma = 1e-4;        // σ of the start and goal priors on q and q̇
-  bool velocity_limits = true;      // velocity-limit hinges on every support state
-  int velocity_check_inter = 0;     // ... and on this many interpolated states per interval
-  bool position_limits = false;     // joint-position limit hinges (off in the original release)
-  double limit_sigma = 1e-3;        // σ of the limit hinges (GPMP2 default)
-  double limit_threshold_m = 1e-3;  // limit hinges start this far inside the limit (GPMP2)
-  int collision_check_inter = 10;   // dense check: states per interval for the final check
-  graph::LmParams lm;               // the solver (GTSAM-like defaults)
+  double qc = 1.0;               // isotropic power-spectral density Qc = qc·I of the GP prior
+  ObstacleCostParams obstacle;   // ε (epsilon_m) and σ_obs of the obstacle hinges
+  int check_inter = 0;           // GP-interpolated obstacle states per interval (0 = none)
+  double prior_sigma = 1e-4;     // σ of the start and goal priors on q and q̇
+  bool velocity_limits = true;   // velocity-limit hinges on every support state
+  int velocity_check_inter = 0;  // ... and on this many interpolated states per interval
+  bool position_limits = false;  // joint-position limit hinges (off in the original release)
+  double limit_sigma = 1e-3;     // σ of the limit hinges (GPMP2 default)
+  double limit_threshold =
+      1e-3;  // hinges start this far inside the limit (joint units: m/s, rad/s, m, rad; GPMP2)
+  int collision_check_inter = 10;  // dense check: states per interval for the final check
+  graph::LmParams lm;              // the solver (GTSAM-like defaults)
 
   // The authors' HSR settings (reference §1.4): Qc 0.1·I, ε 0.5 m, σ_obs 0.1, prior σ 1e-4,
   // velocity limits on (σ 1e-3), no interpolated factors, LM λ₀ 100, rel. tol 1e-2, 50 iterations.
@@ -47,6 +48,21 @@ struct PlannerParams {
   // otherwise). Throws rhap::Error for an unknown name, listing the allowed ones.
   static PlannerParams preset(const std::string& name, robot::BaseType base);
 
+  template <class V>
+  void visit(V& v) {
+    v.field("qc", qc, "Qc = qc·I, the GP prior's power-spectral density");
+    v.group("obstacle", obstacle, "the obstacle hinges");
+    v.field("check_inter", check_inter, "GP-interpolated obstacle states per interval");
+    v.field("prior_sigma", prior_sigma, "σ of the start and goal priors on q and q̇");
+    v.field("velocity_limits", velocity_limits, "velocity-limit hinges on every support state");
+    v.field("velocity_check_inter", velocity_check_inter, "... and on interpolated states");
+    v.field("position_limits", position_limits, "joint-position limit hinges");
+    v.field("limit_sigma", limit_sigma, "σ of the limit hinges");
+    v.field("limit_threshold", limit_threshold,
+            "limit hinges start this far inside the limit (joint units)");
+    v.field("collision_check_inter", collision_check_inter, "dense check: states per interval");
+    v.group("lm", lm, "the Levenberg–Marquardt solver");
+  }
   // Throws rhap::Error naming the bad field.
   void validate() const;
 };

@@ -22,6 +22,13 @@ struct GoalHypothesisParams {
   int history_steps = 5;        // N, the most recent steps whose bearings are averaged
   double min_speed_mps = 0.1;   // a step slower than this carries no heading
 
+  template <class V>
+  void visit(V& v) {
+    v.field("lambda_per_rad", lambda_per_rad, "λ of the Laplace heading density (1/rad)");
+    v.field("none_prior", none_prior, "ρ = p(none) before the observation, in [0, 1]");
+    v.field("history_steps", history_steps, "the most recent steps whose bearings are averaged");
+    v.field("min_speed_mps", min_speed_mps, "a step slower than this carries no heading");
+  }
   // Throws rhap::Error naming `where` and the field.
   void validate(const std::string& where) const;
 };

@@ -57,11 +57,6 @@ bool snap_to_free(const distance::DistanceField2& field, Vec2* p, double clearan
 
 }  // namespace
 
-GpPredictorParams::GpPredictorParams() {
-  lm.lambda_initial = 0.01;
-  intention.min_probability = 0.3;
-}
-
 GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   GpPredictorParams p;
   p.qc = 0.2;

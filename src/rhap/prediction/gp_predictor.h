@@ -82,7 +82,8 @@ struct GpPredictorParams {
   // ρ when scene.goals_discovered: places where people were slow are weaker evidence of where
   // people go than a list of destinations.
   double discovered_none_prior = 0.9;
-  IntentionParams intention;    // the paper's goal posterior (λ = 1, MAP kept when ≥ 0.3)
+  // the paper's goal posterior (λ = 1, the MAP goal kept when its posterior is ≥ 0.3)
+  IntentionParams intention{.min_probability = 0.3};
   bool blend = true;            // false: the most probable hypothesis alone (rhap-no-blend)
   int max_goal_hypotheses = 3;  // k: goals solved besides "none" (most probable first)
   double min_hypothesis_probability = 0.02;  // goals less probable than this are not solved
@@ -90,14 +91,54 @@ struct GpPredictorParams {
   // With scene.goal_paths: bearings to, durations along and initial guesses on each goal's
   // walking path around obstacles (geodesic.h) instead of the straight line.
   bool use_walking_paths = true;
-  double path_dt_s = 0.1;  // spacing of the sampled paths
-  graph::LmParams lm;      // λ₀ = 0.01 (paper)
-  GpPredictorParams();
+  double path_dt_s = 0.1;                      // spacing of the sampled paths
+  graph::LmParams lm{.lambda_initial = 0.01};  // λ₀ = 0.01 (paper)
   // The paper's method and values with Qc = 0.2 (Oxford-IHM) / 0.05 (THÖR): its softmax
   // intention, one hypothesis (the MAP goal when its posterior is ≥ 0.3), no blend, no speed
   // prior; the paths are still kept out of obstacles.
   static GpPredictorParams paper_oxford_ihm();
   static GpPredictorParams paper_thor();
+  template <class V>
+  void visit(V& v) {
+    v.field("qc", qc, "Qc·I₂ of the GP prior");
+    v.field("obstacle_epsilon_m", obstacle_epsilon_m, "ε: the obstacle hinge starts this far out");
+    v.field("route_obstacle_epsilon_m", route_obstacle_epsilon_m,
+            "ε of a goal hypothesis on a walking path");
+    v.field("obstacle_sigma", obstacle_sigma, "σ_obs");
+    v.field("robot_epsilon_m", robot_epsilon_m, "ε_r: how close a person lets the robot come");
+    v.field("robot_sigma", robot_sigma, "σ_r");
+    v.field("start_sigma", start_sigma, "σ of the start prior on position and velocity");
+    v.field("goal_sigma", goal_sigma, "σ of the goal prior on position");
+    v.field("goal_velocity_sigma", goal_velocity_sigma,
+            "σ of a zero-velocity goal prior (0: free)");
+    v.field("goal_radius_m", goal_radius_m, "a path ends this far before its goal point");
+    v.field("support_dt_s", support_dt_s, "target spacing of support states");
+    v.field("max_intervals", max_intervals, "at most this many intervals (the spacing grows)");
+    v.field("check_inter", check_inter, "GP-interpolated obstacle states per interval");
+    v.field("velocity_steps", velocity_steps, "v_now: mean step velocity over this many steps");
+    v.field("speed_steps", speed_steps, "s̄: mean step speed over this many steps");
+    v.field("min_speed_mps", min_speed_mps, "slower: the person stands still");
+    v.group("speed_prior", speed_prior, "a short history walks towards the preferred speed");
+    v.field("arrival_radius_m", arrival_radius_m, "goals this close are not candidates");
+    v.field("max_duration_s", max_duration_s, "cap of the time to a goal");
+    v.field("max_goal_bearing_rad", max_goal_bearing_rad,
+            "the MAP goal is refused beyond this bearing");
+    v.field("use_goals", use_goals, "false: rhap-no-intent");
+    v.field("use_robot", use_robot, "false: no robot factor");
+    v.field("use_map", use_map, "false: rhap-no-map");
+    v.field("use_calibrated_intention", use_calibrated_intention, "false: the paper's softmax");
+    v.group("hypotheses", hypotheses, "calibrated intention");
+    v.field("discovered_none_prior", discovered_none_prior, "ρ for discovered goals");
+    v.group("intention", intention, "the paper's softmax intention");
+    v.field("blend", blend, "false: the most probable hypothesis alone");
+    v.field("max_goal_hypotheses", max_goal_hypotheses, "k: goals solved besides none");
+    v.field("min_hypothesis_probability", min_hypothesis_probability,
+            "goals less probable are not solved");
+    v.field("keep_free", keep_free, "keep every path out of obstacles");
+    v.field("use_walking_paths", use_walking_paths, "walking paths around obstacles to goals");
+    v.field("path_dt_s", path_dt_s, "spacing of the sampled paths");
+    v.group("lm", lm, "the solver");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };

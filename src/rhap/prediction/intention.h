@@ -30,6 +30,14 @@ struct IntentionParams {
   double min_probability = 0.0;  // MAP probability below this → no goal (0: always choose one)
   bool circular_mean = true;     // false: the paper's arithmetic mean of wrapped angles
 
+  template <class V>
+  void visit(V& v) {
+    v.field("lambda_per_rad", lambda_per_rad, "λ, the softmax sensitivity (paper: 1)");
+    v.field("history_steps", history_steps, "the most recent steps averaged");
+    v.field("min_speed_mps", min_speed_mps, "a step slower than this gives no heading");
+    v.field("min_probability", min_probability, "MAP probability below this: no goal");
+    v.field("circular_mean", circular_mean, "false: the paper's arithmetic mean of angles");
+  }
   // Throws rhap::Error naming `where` and the field.
   void validate(const std::string& where) const;
 };

@@ -14,6 +14,12 @@ namespace rhap::prediction {
 struct SpeedPriorParams {
   double preferred_speed_mps = 1.3;  // s_pref
   double full_history_s = 1.6;       // history from which s_obs alone counts (0: off)
+  template <class V>
+  void visit(V& v) {
+    v.field("preferred_speed_mps", preferred_speed_mps, "s_pref");
+    v.field("full_history_s", full_history_s,
+            "history from which the observed speed alone counts (0: off)");
+  }
   // Throws rhap::Error naming `where` and the field.
   void validate(const std::string& where) const;
 };

@@ -1,11 +1,11 @@
-#include "sim_metrics.h"
+#include "rhap/sim/run_summary.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "rhap/core/timer.h"
 
-namespace rhap::cli {
+namespace rhap::sim {
 namespace {
 
 double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
@@ -24,7 +24,7 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
-nlohmann::json run_metrics_json(const sim::EpisodeMetrics& m, bool with_timing) {
+nlohmann::json run_metrics_json(const EpisodeMetrics& m, bool with_timing) {
   nlohmann::json j = {{"collisions", m.collisions},
                       {"person_collisions", m.person_collisions},
                       {"robot_into_person", m.robot_into_person},
@@ -60,10 +60,12 @@ nlohmann::json run_metrics_json(const sim::EpisodeMetrics& m, bool with_timing) 
 nlohmann::json RunSummary::json(bool with_timing) const {
   int collisions = 0, with_collision = 0, robot_into = 0, person_into = 0, yields = 0,
       with_yield = 0, goals = 0, replans = 0, recoveries = 0, evasions = 0, stops = 0,
-      budget_misses = 0;
+      budget_misses = 0, camera_frames = 0, visible = 0, reported = 0;
+  int64_t spurious = 0, missing = 0;
+  std::vector<double> perception_ms, map_ms;
   std::vector<double> t_goal, clearance, mean_dist, intimate, personal, social, obstacle, path,
       irregularity, jerk, cycle_med, cycle_p99;
-  for (const sim::EpisodeMetrics& m : runs) {
+  for (const EpisodeMetrics& m : runs) {
     collisions += m.collisions;
     with_collision += m.collisions > 0;
     robot_into += m.robot_into_person;
@@ -88,41 +90,55 @@ nlohmann::json RunSummary::json(bool with_timing) const {
     budget_misses += m.budget_misses;
     cycle_med.push_back(m.cycle_median_ms);
     cycle_p99.push_back(m.cycle_p99_ms);
+    camera_frames += m.camera_frames;
+    visible += m.person_frames_visible;
+    reported += m.person_frames_reported;
+    if (m.camera_frames) perception_ms.push_back(m.perception_median_ms);
+    if (m.map_frames) map_ms.push_back(m.map_median_ms);
+    spurious = std::max(spurious, m.map_spurious_voxels_max);
+    missing = std::max(missing, m.map_missing_voxels_max);
   }
   const int n = static_cast<int>(runs.size());
-  nlohmann::json j = {{"scenario", scenario},
-                      {"method", method},
-                      {"sensing", sensing},
-                      {"runs", n},
-                      {"collisions", collisions},
-                      {"runs_with_collision", with_collision},
-                      {"robot_into_person", robot_into},
-                      {"person_into_robot", person_into},
-                      {"forced_yields", yields},
-                      {"runs_with_forced_yield", with_yield},
-                      {"goal_reached", goals},
-                      {"goal_reached_fraction", n ? static_cast<double>(goals) / n : 0.0},
-                      {"time_to_goal_median_s", med(t_goal)},
-                      {"min_person_clearance_m", minimum(clearance)},
-                      {"median_min_person_clearance_m", med(clearance)},
-                      {"mean_person_distance_m", mean(mean_dist)},
-                      {"intimate_share", mean(intimate)},
-                      {"personal_share", mean(personal)},
-                      {"social_share", mean(social)},
-                      {"min_obstacle_clearance_m", minimum(obstacle)},
-                      {"path_length_median_m", med(path)},
-                      {"path_irregularity_rad_per_m", mean(irregularity)},
-                      {"jerk_mean_mps3", mean(jerk)},
-                      {"replans", replans},
-                      {"recoveries", recoveries},
-                      {"evasions", evasions},
-                      {"stops", stops},
-                      {"budget_misses", budget_misses}};
+  nlohmann::json j = {
+      {"scenario", scenario},
+      {"method", method},
+      {"sensing", sensing},
+      {"runs", n},
+      {"collisions", collisions},
+      {"runs_with_collision", with_collision},
+      {"robot_into_person", robot_into},
+      {"person_into_robot", person_into},
+      {"forced_yields", yields},
+      {"runs_with_forced_yield", with_yield},
+      {"goal_reached", goals},
+      {"goal_reached_fraction", n ? static_cast<double>(goals) / n : 0.0},
+      {"time_to_goal_median_s", med(t_goal)},
+      {"min_person_clearance_m", minimum(clearance)},
+      {"median_min_person_clearance_m", med(clearance)},
+      {"mean_person_distance_m", mean(mean_dist)},
+      {"intimate_share", mean(intimate)},
+      {"personal_share", mean(personal)},
+      {"social_share", mean(social)},
+      {"min_obstacle_clearance_m", minimum(obstacle)},
+      {"path_length_median_m", med(path)},
+      {"path_irregularity_rad_per_m", mean(irregularity)},
+      {"jerk_mean_mps3", mean(jerk)},
+      {"replans", replans},
+      {"recoveries", recoveries},
+      {"evasions", evasions},
+      {"stops", stops},
+      {"budget_misses", budget_misses},
+      {"camera_frames", camera_frames},
+      {"visible_people_reported_fraction", visible ? static_cast<double>(reported) / visible : NAN},
+      {"map_spurious_voxels_max", spurious},
+      {"map_missing_voxels_max", missing}};
   if (with_timing) {
     j["cycle_median_ms"] = med(cycle_med);
     j["cycle_p99_ms"] = maximum(cycle_p99);
+    j["perception_median_ms"] = med(perception_ms);
+    j["map_update_median_ms"] = med(map_ms);
   }
   return j;
 }
 
-}  // namespace rhap::cli
+}  // namespace rhap::sim

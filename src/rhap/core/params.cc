@@ -1,0 +1,64 @@
+#include "rhap/core/params.h"
+
+#include <cstdlib>
+#include <sstream>
+
+namespace rhap {
+
+double parse_param_number(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  check(!text.empty() && end && *end == '\0' && std::isfinite(v), where,
+        "'" + text + "' is not a finite number");
+  return v;
+}
+
+int parse_param_int(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  check(!text.empty() && end && *end == '\0' && v >= -2147483647L && v <= 2147483647L, where,
+        "'" + text + "' is not an integer");
+  return static_cast<int>(v);
+}
+
+bool parse_param_bool(const std::string& text, const std::string& where) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  throw Error(where + ": '" + text + "' is not true or false");
+}
+
+std::vector<double> parse_param_list(const std::string& text, const std::string& where) {
+  std::string t = text;
+  check(t.size() >= 2 && t.front() == '[' && t.back() == ']', where,
+        "'" + text + "' is not a list of numbers [a, b, …]");
+  t = t.substr(1, t.size() - 2);
+  std::vector<double> out;
+  std::stringstream in(t);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (item.empty() && out.empty() && in.eof()) break;  // "[]"
+    out.push_back(parse_param_number(item, where));
+  }
+  return out;
+}
+
+std::string format_param_list(const std::vector<double>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  return s + "]";
+}
+
+void ParamReader::finish() const {
+  for (const ParamTree::Entry& e : tree_.entries) {
+    bool known = false;
+    for (const std::string& a : allowed_) known |= a == e.key;
+    if (known) continue;
+    std::string list;
+    for (const std::string& a : allowed_) list += (list.empty() ? "" : ", ") + a;
+    throw Error(where_ + ": unknown key '" + e.key + "'; allowed: " + list);
+  }
+}
+
+}  // namespace rhap
