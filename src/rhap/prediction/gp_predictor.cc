@@ -208,6 +208,162 @@ void GpPredictor::solve(const PredictionScene& scene, const distance::DistanceFi
   if (params_.keep_free) keep_in_free_space(h.path.positions_m, obstacles);
 }
 
+namespace {
+
+// v_now (mean step velocity over velocity_steps) into out.velocity_mps; returns s̄ (mean step
+// speed over speed_steps). A person still setting off walks on faster than observed
+// (speed_prior.h): v_now keeps its direction at ŝ. A standing one stays standing.
+double observe_motion(const GpPredictorParams& P, const std::vector<Vec2>& x, double dt_s,
+                      PersonPrediction& out) {
+  if (x.size() < 2) return 0.0;
+  const int m = std::min<int>(P.velocity_steps, static_cast<int>(x.size()) - 1);
+  out.velocity_mps = (x.back() - x[x.size() - 1 - m]) / (m * dt_s);
+  const int ms = std::min<int>(P.speed_steps, static_cast<int>(x.size()) - 1);
+  double mean_speed = 0.0;
+  for (int j = 0; j < ms; ++j) mean_speed += (x[x.size() - 1 - j] - x[x.size() - 2 - j]).norm();
+  mean_speed /= ms * dt_s;
+  const double v = out.velocity_mps.norm();
+  const double history_s = static_cast<double>(x.size() - 1) * dt_s;
+  if (v >= P.min_speed_mps && history_s < P.speed_prior.full_history_s) {
+    mean_speed = prior_adjusted_speed(mean_speed, history_s, P.speed_prior);
+    out.velocity_mps *= mean_speed / v;
+  }
+  return mean_speed;
+}
+
+// The hypotheses to solve: (goal index into scene.goals_m or −1 for none, weight), where each
+// goal is (moved out of an obstacle) and its walking path.
+struct GoalChoice {
+  std::vector<std::pair<int, double>> chosen;
+  std::map<int, Vec2> goal_at;
+  std::map<int, std::vector<Vec2>> route_of;  // walking paths (geodesic.h)
+};
+
+// The candidate goals (not within arrival_radius_m; inside an obstacle: moved out, or skipped by
+// the paper's intention) into out.candidate_goals, with their free positions and priors.
+void candidate_goals(const GpPredictorParams& P, const PredictionScene& scene,
+                     const distance::DistanceField2* obstacles, const std::string& where,
+                     PersonPrediction& out, std::vector<Vec2>* goals, std::vector<double>* prior) {
+  check(scene.goal_prior.empty() || scene.goal_prior.size() == scene.goals_m.size(), where,
+        "goal_prior must be empty or have one value per goal");
+  for (size_t k = 0; k < scene.goals_m.size(); ++k) {
+    const Vec2& g = scene.goals_m[k];
+    check(g.allFinite(), where, "goal " + std::to_string(k) + " is not finite");
+    if ((g - out.start_m).norm() < P.arrival_radius_m) {
+      ++out.goals_too_close;
+      continue;
+    }
+    Vec2 free_g = g;
+    if (obstacles && obstacles->distance(g, nullptr) < 0.0) {
+      ++out.goals_in_obstacles;
+      if (!P.use_calibrated_intention || !snap_to_free(*obstacles, &free_g)) continue;
+    }
+    out.candidate_goals.push_back(static_cast<int>(k));
+    goals->push_back(free_g);
+    prior->push_back(scene.goal_prior.empty() ? 1.0 : scene.goal_prior[k]);
+  }
+}
+
+// Calibrated intention: p(g_k | O) and p(none | O) (bearings to each goal's walking path when
+// there are paths), then the max_goal_hypotheses most probable goals above
+// min_hypothesis_probability and within max_goal_bearing_rad, and none.
+void calibrated_choice(const GpPredictorParams& P, const PredictionScene& scene,
+                       const std::vector<Vec2>& x, const distance::DistanceField2* obstacles,
+                       const std::vector<Vec2>& goals, const std::vector<double>& prior,
+                       PersonPrediction& out, GoalChoice& c) {
+  GoalHypothesisParams hp = P.hypotheses;
+  if (scene.goals_discovered) hp.none_prior = P.discovered_none_prior;
+  std::vector<std::vector<Vec2>> routes;
+  if (P.use_walking_paths && obstacles && scene.goal_paths) {
+    // Bearings to the first leg of each goal's walking path, from the mean heading.
+    double heading = 0.0;
+    const bool moving = mean_heading(x, scene.dt_s, P.hypotheses.history_steps,
+                                     P.hypotheses.min_speed_mps, &heading);
+    std::vector<double> bearings;
+    for (const Vec2& g : goals) {
+      routes.push_back(scene.goal_paths->path(out.start_m, g));
+      const Vec2 d = routes.back()[1] - routes.back()[0];
+      if (moving) bearings.push_back(wrap_angle(std::atan2(d.y(), d.x()) - heading));
+    }
+    out.posterior = goal_posterior(bearings, goals.size(), prior, hp);
+  } else {
+    out.posterior = goal_posterior(x, scene.dt_s, goals, prior, hp);
+  }
+  out.intention = out.posterior.bearings;
+  std::vector<int> order(goals.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return out.posterior.goal[a] > out.posterior.goal[b]; });
+  for (int k : order) {
+    if (static_cast<int>(c.chosen.size()) >= P.max_goal_hypotheses) break;
+    const double p = out.posterior.goal[k];
+    if (p < P.min_hypothesis_probability || p <= 0.0) break;
+    if (std::abs(out.intention.mean_relative_bearing_rad.empty()
+                     ? 0.0
+                     : out.intention.mean_relative_bearing_rad[k]) > P.max_goal_bearing_rad) {
+      if (c.chosen.empty()) out.goal_refused_bearing = true;
+      continue;
+    }
+    c.chosen.emplace_back(out.candidate_goals[k], p);
+    c.goal_at[out.candidate_goals[k]] = goals[k];
+    if (!routes.empty()) c.route_of[out.candidate_goals[k]] = routes[k];
+  }
+  if (out.posterior.none > 0.0 || c.chosen.empty()) c.chosen.emplace_back(-1, out.posterior.none);
+}
+
+GoalChoice choose_hypotheses(const GpPredictorParams& P, const PredictionScene& scene,
+                             const std::vector<Vec2>& x, const distance::DistanceField2* obstacles,
+                             const std::string& where, PersonPrediction& out) {
+  GoalChoice c;
+  if (P.use_goals && !scene.goals_m.empty()) {
+    std::vector<Vec2> goals;
+    std::vector<double> prior;
+    candidate_goals(P, scene, obstacles, where, out, &goals, &prior);
+    double prior_sum = 0.0;
+    for (double p : prior) prior_sum += p;
+    if (!goals.empty() && prior_sum > 0.0 && P.use_calibrated_intention) {
+      calibrated_choice(P, scene, x, obstacles, goals, prior, out, c);
+    } else if (!goals.empty() && prior_sum > 0.0) {
+      // The paper's softmax intention: the MAP goal alone, when its posterior is high enough.
+      out.intention = IntentionRecogniser(P.intention).estimate(x, scene.dt_s, goals, prior);
+      if (out.intention.has_goal() &&
+          std::abs(out.intention.mean_relative_bearing_rad[out.intention.goal_index]) >
+              P.max_goal_bearing_rad) {
+        out.goal_refused_bearing = true;
+      } else if (out.intention.has_goal()) {
+        c.chosen.emplace_back(out.candidate_goals[out.intention.goal_index], 1.0);
+        c.goal_at[c.chosen.back().first] = goals[out.intention.goal_index];
+      }
+    }
+  }
+  if (c.chosen.empty()) c.chosen.emplace_back(-1, 1.0);
+  // Most probable first; without the blend only the most probable one is solved.
+  std::stable_sort(c.chosen.begin(), c.chosen.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (!P.blend) c.chosen.resize(1);
+  return c;
+}
+
+// Ends a walking path radius_m before its goal point (keeping at least a tenth of it); returns
+// the path's length and moves *goal to its new end.
+double trim_route(std::vector<Vec2>& route, double radius_m, Vec2* goal) {
+  double length = GoalGeodesics::length(route);
+  const double cut = std::min(radius_m, 0.9 * length);
+  if (cut <= 0.0) return length;
+  double left = cut;
+  while (route.size() > 2 && (route.back() - route[route.size() - 2]).norm() <= left) {
+    left -= (route.back() - route[route.size() - 2]).norm();
+    route.pop_back();
+  }
+  const Vec2 a = route[route.size() - 2];
+  Vec2& b = route.back();
+  b = a + (b - a) * (1.0 - left / (b - a).norm());
+  *goal = b;
+  return length - cut;
+}
+
+}  // namespace
+
 PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_t person,
                                              double horizon_s) const {
   const std::string where = name() + "::predict_person";
@@ -228,157 +384,42 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
   out.start_m = x.back();
   out.path.t0_s = scene.t_now_s;
   out.path.positions_m = {out.start_m};
-  double mean_speed = 0.0;
-  if (x.size() >= 2) {
-    const int m = std::min<int>(params_.velocity_steps, static_cast<int>(x.size()) - 1);
-    out.velocity_mps = (x.back() - x[x.size() - 1 - m]) / (m * scene.dt_s);
-    const int ms = std::min<int>(params_.speed_steps, static_cast<int>(x.size()) - 1);
-    for (int j = 0; j < ms; ++j) mean_speed += (x[x.size() - 1 - j] - x[x.size() - 2 - j]).norm();
-    mean_speed /= ms * scene.dt_s;
-    // A person still setting off walks on faster than observed (speed_prior.h); a standing one
-    // stays standing.
-    const double v = out.velocity_mps.norm();
-    const double history_s = static_cast<double>(x.size() - 1) * scene.dt_s;
-    if (v >= params_.min_speed_mps && history_s < params_.speed_prior.full_history_s) {
-      mean_speed = prior_adjusted_speed(mean_speed, history_s, params_.speed_prior);
-      out.velocity_mps *= mean_speed / v;  // v_now keeps its direction, walks at ŝ
-    }
-  }
-  const double speed = out.velocity_mps.norm();
-  if (x.size() < 2 || speed < params_.min_speed_mps || horizon_s == 0.0) {
+  const double mean_speed = observe_motion(params_, x, scene.dt_s, out);
+  if (x.size() < 2 || out.velocity_mps.norm() < params_.min_speed_mps || horizon_s == 0.0) {
     out.mode = PersonPrediction::Mode::kStationary;
     return out;
   }
-
   std::unique_ptr<SceneObstacleField> scene_obstacles;
   if (params_.use_map && (scene.obstacles || !scene.point_obstacles.empty()))
     scene_obstacles = std::make_unique<SceneObstacleField>(scene.obstacles, scene.point_obstacles);
   const distance::DistanceField2* obstacles = scene_obstacles.get();
 
-  // The hypotheses: (goal index into scene.goals_m or −1, weight), and where each goal is.
-  std::vector<std::pair<int, double>> chosen;
-  std::map<int, Vec2> goal_at;
-  std::map<int, std::vector<Vec2>> route_of;  // walking paths (geodesic.h)
-  std::vector<std::vector<Vec2>> routes;
-  if (params_.use_goals && !scene.goals_m.empty()) {
-    check(scene.goal_prior.empty() || scene.goal_prior.size() == scene.goals_m.size(), where,
-          "goal_prior must be empty or have one value per goal");
-    std::vector<Vec2> goals;
-    std::vector<double> prior;
-    for (size_t k = 0; k < scene.goals_m.size(); ++k) {
-      const Vec2& g = scene.goals_m[k];
-      check(g.allFinite(), where, "goal " + std::to_string(k) + " is not finite");
-      if ((g - out.start_m).norm() < params_.arrival_radius_m) {
-        ++out.goals_too_close;
-        continue;
-      }
-      Vec2 free_g = g;
-      if (obstacles && obstacles->distance(g, nullptr) < 0.0) {
-        ++out.goals_in_obstacles;
-        if (!params_.use_calibrated_intention || !snap_to_free(*obstacles, &free_g)) continue;
-      }
-      out.candidate_goals.push_back(static_cast<int>(k));
-      goals.push_back(free_g);
-      prior.push_back(scene.goal_prior.empty() ? 1.0 : scene.goal_prior[k]);
-    }
-    double prior_sum = 0.0;
-    for (double p : prior) prior_sum += p;
-    if (!goals.empty() && prior_sum > 0.0 && params_.use_calibrated_intention) {
-      GoalHypothesisParams hp = params_.hypotheses;
-      if (scene.goals_discovered) hp.none_prior = params_.discovered_none_prior;
-      if (params_.use_walking_paths && obstacles && scene.goal_paths) {
-        // Bearings to the first leg of each goal's walking path, from the mean heading.
-        double heading = 0.0;
-        const bool moving = mean_heading(x, scene.dt_s, params_.hypotheses.history_steps,
-                                         params_.hypotheses.min_speed_mps, &heading);
-        std::vector<double> bearings;
-        for (const Vec2& g : goals) {
-          routes.push_back(scene.goal_paths->path(out.start_m, g));
-          const Vec2 d = routes.back()[1] - routes.back()[0];
-          if (moving) bearings.push_back(wrap_angle(std::atan2(d.y(), d.x()) - heading));
-        }
-        out.posterior = goal_posterior(bearings, goals.size(), prior, hp);
-      } else {
-        out.posterior = goal_posterior(x, scene.dt_s, goals, prior, hp);
-      }
-      out.intention = out.posterior.bearings;
-      std::vector<int> order(goals.size());
-      for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-      std::sort(order.begin(), order.end(),
-                [&](int a, int b) { return out.posterior.goal[a] > out.posterior.goal[b]; });
-      for (int k : order) {
-        if (static_cast<int>(chosen.size()) >= params_.max_goal_hypotheses) break;
-        const double p = out.posterior.goal[k];
-        if (p < params_.min_hypothesis_probability || p <= 0.0) break;
-        if (std::abs(out.intention.mean_relative_bearing_rad.empty()
-                         ? 0.0
-                         : out.intention.mean_relative_bearing_rad[k]) >
-            params_.max_goal_bearing_rad) {
-          if (chosen.empty()) out.goal_refused_bearing = true;
-          continue;
-        }
-        chosen.emplace_back(out.candidate_goals[k], p);
-        goal_at[out.candidate_goals[k]] = goals[k];
-        if (!routes.empty()) route_of[out.candidate_goals[k]] = routes[k];
-      }
-      if (out.posterior.none > 0.0 || chosen.empty()) chosen.emplace_back(-1, out.posterior.none);
-    } else if (!goals.empty() && prior_sum > 0.0) {
-      out.intention = IntentionRecogniser(params_.intention).estimate(x, scene.dt_s, goals, prior);
-      if (out.intention.has_goal() &&
-          std::abs(out.intention.mean_relative_bearing_rad[out.intention.goal_index]) >
-              params_.max_goal_bearing_rad) {
-        out.goal_refused_bearing = true;
-      } else if (out.intention.has_goal()) {
-        chosen.emplace_back(out.candidate_goals[out.intention.goal_index], 1.0);
-        goal_at[chosen.back().first] = goals[out.intention.goal_index];
-      }
-    }
-  }
-  if (chosen.empty()) chosen.emplace_back(-1, 1.0);
-  // Most probable first; without the blend only the most probable one is solved.
-  std::stable_sort(chosen.begin(), chosen.end(),
-                   [](const auto& a, const auto& b) { return a.second > b.second; });
-  if (!params_.blend) chosen.resize(1);
+  GoalChoice choice = choose_hypotheses(params_, scene, x, obstacles, where, out);
   double total = 0.0;
-  for (const auto& c : chosen) total += c.second;
+  for (const auto& c : choice.chosen) total += c.second;
   if (!(total > 0.0)) {
-    for (auto& c : chosen) c.second = 1.0;
-    total = static_cast<double>(chosen.size());
+    for (auto& c : choice.chosen) c.second = 1.0;
+    total = static_cast<double>(choice.chosen.size());
   }
-
-  for (const auto& [goal, weight] : chosen) {
+  for (const auto& [goal, weight] : choice.chosen) {
     PredictedHypothesis h;
     h.goal_index = goal;
     h.probability = weight / total;
     double duration_s = horizon_s;
     if (goal >= 0) {
-      h.goal_m = goal_at.at(goal);
-      const auto r = route_of.find(goal);
-      if (r != route_of.end()) h.route_m = r->second;
-      const double s = std::max(mean_speed, params_.min_speed_mps);
+      h.goal_m = choice.goal_at.at(goal);
+      const auto r = choice.route_of.find(goal);
+      if (r != choice.route_of.end()) h.route_m = r->second;
       if (h.route_m.size() < 2) h.route_m = {out.start_m, h.goal_m};
-      // Stop goal_radius_m before the goal point (keeping at least a tenth of the path).
-      double length = GoalGeodesics::length(h.route_m);
-      const double cut = std::min(params_.goal_radius_m, 0.9 * length);
-      if (cut > 0.0) {
-        double left = cut;
-        while (h.route_m.size() > 2 &&
-               (h.route_m.back() - h.route_m[h.route_m.size() - 2]).norm() <= left) {
-          left -= (h.route_m.back() - h.route_m[h.route_m.size() - 2]).norm();
-          h.route_m.pop_back();
-        }
-        const Vec2 a = h.route_m[h.route_m.size() - 2];
-        Vec2& b = h.route_m.back();
-        b = a + (b - a) * (1.0 - left / (b - a).norm());
-        h.goal_m = b;
-        length -= cut;
-      }
-      duration_s = std::min(length / s, params_.max_duration_s);
+      const double length = trim_route(h.route_m, params_.goal_radius_m, &h.goal_m);
+      duration_s =
+          std::min(length / std::max(mean_speed, params_.min_speed_mps), params_.max_duration_s);
     }
     solve(scene, obstacles, out, h, duration_s, horizon_s);
     out.hypotheses.push_back(std::move(h));
   }
 
+  // The most probable hypothesis, and the posterior-weighted blend of all as the prediction.
   const PredictedHypothesis& best = out.hypotheses.front();
   out.goal_index = best.goal_index;
   out.mode = best.goal_index >= 0 ? PersonPrediction::Mode::kGoal : PersonPrediction::Mode::kNoGoal;

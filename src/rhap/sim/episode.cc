@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <random>
 
 #include "rhap/core/error.h"
@@ -58,36 +59,12 @@ distance::Predictions true_futures(const WalkerWorld& world, int steps, double d
   return out;
 }
 
-}  // namespace
-
-const char* to_string(Sensing s) { return s == Sensing::kRgbd ? "rgbd" : "oracle"; }
-
-Sensing parse_sensing(const std::string& name) {
-  if (name == "oracle") return Sensing::kOracle;
-  if (name == "rgbd") return Sensing::kRgbd;
-  throw Error("sensing '" + name + "' is unknown; allowed: oracle, rgbd");
-}
-
-EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode, uint64_t seed,
-                          const EpisodeParams& ep) {
-  EpisodeResult result;
-  result.scenario = sc.name;
-  result.method = pipeline::to_string(mode);
-  result.seed = seed;
-  std::mt19937_64 rng(seed * 7919 + 17);
+// The scenario's people as walkers (every route point a walker goal): start jitter, delay,
+// speed and, for choose_one, the route point drawn from rng.
+std::unique_ptr<WalkerWorld> make_walkers(const io::Scenario& sc, const EpisodeParams& ep,
+                                          uint64_t seed, const grid::Grid<float, 2>& floor_sdf,
+                                          std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-
-  // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor.
-  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
-  auto static_field = std::make_shared<distance::GridDistanceField3>(
-      distance::GridDistanceField3::from_occupancy(occ));
-  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
-  auto floor_field =
-      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
-  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
-
-  // Walkers: every route point is a walker goal.
   std::vector<Vec2> walker_goals;
   std::vector<WalkerSpec> specs;
   for (size_t i = 0; i < sc.people.size(); ++i) {
@@ -122,20 +99,15 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
   }
 
-  // The robot must start free of obstacles.
-  std::vector<Vec3> centres;
-  robot->sphere_centres(sc.start_q, &centres);
-  for (size_t s = 0; s < centres.size(); ++s) {
-    const double d = static_field->distance(centres[s]);
-    check(d >= robot->spheres()[s].radius_m, sc.file,
-          "start: the robot starts in collision (sphere " + std::to_string(s) + " clearance " +
-              format_number(d - robot->spheres()[s].radius_m) + " m)");
-  }
+  return walkers;
+}
 
+// The closed loop's pipeline (PipelineParams::hsr_among_people) with the episode's settings.
+// Simulated runs charge re-plans by a fixed cost model: the same seed gives the same run on an
+// idle and on a loaded machine.
+pipeline::PipelineParams pipeline_params(pipeline::PredictionMode mode, const EpisodeParams& ep) {
   pipeline::PipelineParams pp = pipeline::PipelineParams::hsr_among_people();
   pp.mode = mode;
-  // Simulated runs charge re-plans by a fixed cost model: the same seed gives the same run on an
-  // idle and on a loaded machine.
   pp.planner.budget_clock = planning::BudgetClock::kModel;
   pp.planner.candidates = ep.candidates;
   pp.planner.candidate_threads = ep.candidate_threads;
@@ -143,15 +115,13 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   pp.composite.radius_growth_mps = ep.radius_growth_mps;
   pp.predictor.use_robot = ep.predictor_robot_factor;
   pp.predictor.speed_prior = ep.speed_prior;
-  pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
-  try {
-    pipe.set_goal(sc.goal_q);
-  } catch (const Error& e) {
-    throw Error(sc.file + ": goal: " + e.what());
-  }
+  return pp;
+}
 
-  // A base path guess for cold starts: descent of the geodesic distance to the goal's base on the
-  // floor map, with the robot's clearance (walls between start and goal defeat straight lines).
+// A base path guess for cold starts: descent of the geodesic distance to the goal's base on the
+// floor map, with the robot's clearance (walls between start and goal defeat straight lines).
+std::function<std::vector<Vec2>(const Vec2&)> base_path_guess(
+    const io::Scenario& sc, const grid::Grid<float, 2>& floor_sdf) {
   NavigationParams robot_nav;
   robot_nav.clearance_m = 0.45;
   robot_nav.approach_radius_m = 0.0;
@@ -162,7 +132,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   } catch (const Error& e) {
     throw Error(sc.file + ": goal: " + e.what());
   }
-  pipe.set_base_path_guess([goal_nav](const Vec2& from) {
+  return [goal_nav](const Vec2& from) {
     std::vector<Vec2> path = {from};
     Vec2 p = from;
     for (int i = 0; i < 4000 && goal_nav->distance_m(p) > 0.1; ++i) {
@@ -171,23 +141,83 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     }
     path.push_back(goal_nav->goal());
     return path;
-  });
+  };
+}
 
-  // RGB-D sensing: the scene as the renderer sees it, and the perception cycle. A mapped voxel
-  // farther than kGhostDistance_m from every true obstacle is a ghost (surface noise is not).
-  constexpr double kGhostDistance_m = 0.15;
-  const bool rgbd = ep.sensing == Sensing::kRgbd;
-  std::unique_ptr<RenderWorld> render_world;
-  std::unique_ptr<pipeline::RgbdFrontEnd> front_end;
-  std::unique_ptr<io::RgbdSequenceWriter> frame_log;
-  const perception::PinholeIntrinsics camera_intrinsics = perception::xtion_640x480();
+// The robot tracks its trajectory within the velocity limits: the step towards the trajectory
+// at t + dt, base translation limited in the body frame (the limits are body-frame velocities),
+// the joints clamped to their mechanical stops (a GP-interpolated target may overshoot a limit).
+VecX track(const planning::Trajectory& trajectory, const robot::RobotModel& robot, const VecX& q,
+           double t, double dt) {
+  const VecX& vmax = robot.limits().velocity_max;
+  VecX target;
+  trajectory.at(t + dt, &target);
+  VecX d = target - q;
+  d[2] = gp::se2::wrap_angle(d[2]);
+  const double c = std::cos(q[2]), s = std::sin(q[2]);
+  double bx = c * d[0] + s * d[1], by = -s * d[0] + c * d[1];
+  bx = std::clamp(bx, -vmax[0] * dt, vmax[0] * dt);
+  by = std::clamp(by, -vmax[1] * dt, vmax[1] * dt);
+  d[0] = c * bx - s * by;
+  d[1] = s * bx + c * by;
+  for (int j = 2; j < 8; ++j) d[j] = std::clamp(d[j], -vmax[j] * dt, vmax[j] * dt);
+  VecX q_next = q + d;
+  q_next[2] = gp::se2::wrap_angle(q_next[2]);
+  const auto& lim = robot.limits();
+  for (int j = 3; j < 8 && lim.lower.size() == 8; ++j)
+    q_next[j] = std::clamp(q_next[j], lim.lower[j], lim.upper[j]);
+  return q_next;
+}
+
+// One replay frame: the robot's spheres, the people, what they were predicted to do and the
+// plan ahead (sampled every 0.25 s).
+Frame replay_frame(double t, const VecX& q, const robot::RobotModel& robot,
+                   const std::vector<Vec3>& centres, const std::vector<Vec2>& people,
+                   const pipeline::CycleReport& last, double predictions_dt_s,
+                   const io::Scenario& sc, const planning::RecedingHorizonPlanner& planner,
+                   const WalkerWorld* walkers) {
+  Frame f;
+  f.t_s = t;
+  f.q = q;
+  for (size_t s = 0; s < centres.size(); ++s)
+    f.spheres.emplace_back(centres[s].x(), centres[s].y(), robot.spheres()[s].radius_m);
+  f.people = people;
+  f.predictions_t0_s = last.predictions.t0_s;
+  f.predictions_dt_s = predictions_dt_s;
+  for (const auto& pr : last.predictions.people) f.predictions.push_back(pr.positions_m);
+  for (int g : last.chosen_goals)
+    f.chosen_goals.push_back(g >= 0 ? sc.person_goals_m[g] : Vec2(NAN, NAN));
+  if (planner.has_trajectory()) {
+    const planning::Trajectory& tr = planner.trajectory();
+    VecX qq;
+    for (double tt = t; tt <= tr.time(tr.size() - 1) + 1e-9; tt += 0.25) {
+      tr.at(tt, &qq);
+      f.plan.push_back(qq.head<2>());
+    }
+  }
+  if (walkers)
+    for (const WalkerState& w : walkers->walkers())
+      if (w.present()) f.yielding.push_back(w.yielding ? 1 : 0);
+  return f;
+}
+
+// RGB-D sensing: the scene as the renderer sees it, the head camera and the front end (people
+// → tracks, people-free depth → static map), frame by frame; its quality goes into the metrics.
+struct RgbdSensing {
+  // A mapped voxel farther than this from every true obstacle is a ghost (surface noise is not).
+  static constexpr double kGhostDistance_m = 0.15;
+  RenderWorld world;
   PeopleAnimator animator;
-  double next_frame = 0.0;
+  perception::PinholeIntrinsics intrinsics = perception::xtion_640x480();
+  std::unique_ptr<pipeline::RgbdFrontEnd> front_end;
+  std::unique_ptr<io::RgbdSequenceWriter> log;  // EpisodeParams::record_frames_dir
+  double next_frame_s = 0.0;
   std::vector<double> perception_ms, map_ms;
-  if (rgbd) {
+
+  RgbdSensing(const io::Scenario& sc, const EpisodeParams& ep, const grid::OccupancyGrid3& occ)
+      : world(render_world_from_scene(sc.scene)) {
     check(ep.camera_hz > 0.0 && std::isfinite(ep.camera_hz), "episode params",
           "camera_hz must be > 0");
-    render_world = std::make_unique<RenderWorld>(render_world_from_scene(sc.scene));
     pipeline::FrontEndParams fp;
     fp.perception.detect_every = ep.detect_every;
     fp.map_from_camera = ep.map_from_camera;
@@ -197,23 +227,215 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     front_end =
         std::make_unique<pipeline::RgbdFrontEnd>(perception::make_segmenter(ep.backend), fp, &occ);
     if (!ep.record_frames_dir.empty())
-      frame_log = std::make_unique<io::RgbdSequenceWriter>(ep.record_frames_dir);
+      log = std::make_unique<io::RgbdSequenceWriter>(ep.record_frames_dir);
   }
 
+  // Renders the frame at t from the head camera at q, hands it to the pipeline and scores it.
+  void frame(double t, const VecX& q, const WalkerWorld* walkers, const EpisodeParams& ep,
+             uint64_t seed, const grid::OccupancyGrid3& occ,
+             const distance::GridDistanceField3& static_field, pipeline::PredictivePlanner& pipe,
+             EpisodeMetrics& m) {
+    next_frame_s += 1.0 / ep.camera_hz;
+    const std::vector<RenderPerson> bodies =
+        walkers ? animator.update(walkers->walkers(), t) : std::vector<RenderPerson>{};
+    const perception::RgbdFrame frame =
+        render(world, bodies, intrinsics, perception::hsr_head_camera_pose(q, ep.head), t,
+               RenderParams{}, seed * 1000003ull + static_cast<uint64_t>(m.camera_frames));
+    if (log) log->add(frame, q);
+    const pipeline::FrontEndStep step = front_end->process(frame);
+    if (step.map_update) {
+      map_ms.push_back(step.map_update->total_ms);
+      ++m.map_frames;
+    }
+    if (step.map_changed) {
+      int64_t spurious = 0, missing = 0;
+      const auto& mapped = front_end->static_map()->occupancy();
+      const auto& true_sdf = static_field.values();
+      for (int64_t i = 0; i < occ.count(); ++i) {
+        spurious += mapped[i] && true_sdf[i] > kGhostDistance_m;
+        missing += !mapped[i] && occ[i];
+      }
+      m.map_spurious_voxels_max = std::max(m.map_spurious_voxels_max, spurious);
+      m.map_missing_voxels_max = std::max(m.map_missing_voxels_max, missing);
+    }
+    pipe.observe(step);
+    ++m.camera_frames;
+    const perception::PerceptionStep& ps = step.perception;
+    perception_ms.push_back(ps.segment_ms + ps.localize_ms + ps.track_ms);
+    // How often a locatable person was reported (a track within 0.5 m).
+    const std::set<int> locatable = locatable_people(frame, 300);
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      if (!locatable.count(bodies[b].id)) continue;
+      ++m.person_frames_visible;
+      for (const perception::PersonTrack& tr : ps.tracks)
+        if ((tr.position_m - bodies[b].position_m).norm() <= 0.5) {
+          ++m.person_frames_reported;
+          break;
+        }
+    }
+  }
+};
+
+// Clearances of the robot's spheres to the true scene and to the people (cylinders) at q, and
+// the contacts that begin now (in_contact: the robot was touching something a step ago), each
+// person contact attributed to whoever closed in (speeds along the line between them). Returns
+// whether anything touches; *centres gets the spheres' centres.
+bool measure_contacts(const robot::RobotModel& robot, const distance::GridDistanceField3& field,
+                      const VecX& q, const std::vector<Vec2>& people,
+                      const std::vector<Vec2>& people_v, const Vec2& robot_velocity,
+                      double person_radius_m, double person_height_m, bool in_contact,
+                      EpisodeMetrics& m, double* nearest_person, std::vector<Vec3>* centres) {
+  robot.sphere_centres(q, centres);
+  bool contact = false, person_counted = false;
+  for (size_t s = 0; s < centres->size(); ++s) {
+    const Vec3& c = (*centres)[s];
+    const double r = robot.spheres()[s].radius_m;
+    const double d_static = field.distance(c) - r;
+    m.min_obstacle_clearance_m = std::min(m.min_obstacle_clearance_m, d_static);
+    bool hit = d_static < 0.0;
+    if (hit && !in_contact) ++m.obstacle_collisions;
+    for (size_t j = 0; j < people.size(); ++j) {
+      const Vec2& p = people[j];
+      const double d = distance::cylinder_distance(
+                           VerticalCylinder{p, person_radius_m, person_height_m, 0.0}, c) -
+                       r;
+      m.min_person_clearance_m = std::min(m.min_person_clearance_m, d);
+      *nearest_person = std::min(*nearest_person, d);
+      if (d < 0.0) {
+        if (!in_contact && !person_counted) {
+          person_counted = true;
+          ++m.person_collisions;
+          const Vec2 n = (p - c.head<2>()).normalized();
+          if (robot_velocity.dot(n) > -people_v[j].dot(n))
+            ++m.robot_into_person;
+          else
+            ++m.person_into_robot;
+        }
+        hit = true;
+      }
+    }
+    contact |= hit;
+  }
+  return contact;
+}
+
+// The robot must start free of obstacles.
+void check_start_free(const io::Scenario& sc, const robot::RobotModel& robot,
+                      const distance::GridDistanceField3& field) {
+  std::vector<Vec3> centres;
+  robot.sphere_centres(sc.start_q, &centres);
+  for (size_t s = 0; s < centres.size(); ++s) {
+    const double d = field.distance(centres[s]);
+    check(d >= robot.spheres()[s].radius_m, sc.file,
+          "start: the robot starts in collision (sphere " + std::to_string(s) + " clearance " +
+              format_number(d - robot.spheres()[s].radius_m) + " m)");
+  }
+}
+
+// What walkers keep clear of: every body sphere, or a disc around the base.
+std::vector<Disc> footprint(const robot::RobotModel& robot, const VecX& q, const EpisodeParams& ep,
+                            std::vector<Vec3>* centres) {
+  std::vector<Disc> out;
+  if (!ep.people_see_whole_robot) return {Disc{q.head<2>(), ep.robot_footprint_m}};
+  robot.sphere_centres(q, centres);
+  for (size_t s = 0; s < centres->size(); ++s)
+    out.push_back(Disc{(*centres)[s].head<2>(), robot.spheres()[s].radius_m});
+  return out;
+}
+
+// What the pipeline's cycles did, counted into the metrics.
+struct CycleLog {
+  std::vector<double> cycle_ms, plan_ms, charged_ms;
+  bool evading = false;
+  int last_candidate = -1;
+  std::string last_action = "none", last_message;
+
+  void add(const pipeline::CycleReport& r, double t, EpisodeMetrics& m) {
+    if (r.plan.solves > 0) charged_ms.push_back(r.plan.charged_ms);
+    if (r.plan.action == planning::CycleAction::kEvaded && !evading) ++m.evasions;
+    evading = r.plan.evading;
+    if (r.plan.chosen_candidate >= 0) last_candidate = r.plan.chosen_candidate;
+    ++m.cycles;
+    cycle_ms.push_back(r.total_ms);
+    if (r.plan.solves > 0) plan_ms.push_back(r.total_ms);
+    m.budget_misses += r.plan.budget_missed;
+    last_action = planning::to_string(r.plan.action);
+    last_message = r.plan.message;
+    if (r.plan.action == planning::CycleAction::kStopped) ++m.stops;
+    if (r.plan.action == planning::CycleAction::kGoalReached) {
+      m.goal_reached = true;
+      m.time_to_goal_s = t;
+    }
+  }
+  void finish(EpisodeMetrics& m) const {
+    if (!charged_ms.empty()) m.charged_median_ms = median(charged_ms);
+    if (!cycle_ms.empty()) {
+      m.cycle_median_ms = median(cycle_ms);
+      m.cycle_p99_ms = quantile(cycle_ms, 0.99);
+    }
+    if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
+  }
+};
+
+}  // namespace
+
+const char* to_string(Sensing s) { return s == Sensing::kRgbd ? "rgbd" : "oracle"; }
+
+Sensing parse_sensing(const std::string& name) {
+  if (name == "oracle") return Sensing::kOracle;
+  if (name == "rgbd") return Sensing::kRgbd;
+  throw Error("sensing '" + name + "' is unknown; allowed: oracle, rgbd");
+}
+
+EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode, uint64_t seed,
+                          const EpisodeParams& ep) {
+  EpisodeResult result;
+  result.scenario = sc.name;
+  result.method = pipeline::to_string(mode);
+  result.seed = seed;
+  std::mt19937_64 rng(seed * 7919 + 17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+
+  // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor.
+  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
+  auto static_field = std::make_shared<distance::GridDistanceField3>(
+      distance::GridDistanceField3::from_occupancy(occ));
+  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
+  auto floor_field =
+      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
+  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
+
+  std::unique_ptr<WalkerWorld> walkers = make_walkers(sc, ep, seed, floor_sdf, rng);
+
+  check_start_free(sc, *robot, *static_field);
+  std::vector<Vec3> centres;
+
+  const pipeline::PipelineParams pp = pipeline_params(mode, ep);
+  pipeline::PredictivePlanner pipe(robot, static_field, floor_field, sc.person_goals_m, pp);
+  try {
+    pipe.set_goal(sc.goal_q);
+  } catch (const Error& e) {
+    throw Error(sc.file + ": goal: " + e.what());
+  }
+
+  pipe.set_base_path_guess(base_path_guess(sc, floor_sdf));
+
+  const bool rgbd = ep.sensing == Sensing::kRgbd;
+  std::unique_ptr<RgbdSensing> camera;
+  if (rgbd) camera = std::make_unique<RgbdSensing>(sc, ep, occ);
+
   VecX q = sc.start_q, v = VecX::Zero(8);
-  const VecX& vmax = robot->limits().velocity_max;
   const double check_period = 1.0 / (sc.whole_body ? ep.whole_body_check_hz : ep.base_check_hz);
   double next_check = 0.0, next_record = 0.0;
   // True (id, position) of the present people per step, for the perception latency.
   std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history;
   const double walker_radius_m = WalkerParams{}.radius_m;  // the bodies, for the metrics
-  std::vector<double> cycle_ms, plan_ms, charged_ms;
   std::vector<int> future_ids;
-  bool in_contact = false, evading = false;
-  int last_candidate = -1;
+  bool in_contact = false;
+  CycleLog log;
   SocialMetrics social(q.head<2>(), ep.control_dt_s);
   Vec2 robot_velocity = Vec2::Zero();  // base, world frame
-  std::string last_action = "none", last_message;
   pipeline::CycleReport last;
   EpisodeMetrics& m = result.metrics;
   const int steps = static_cast<int>(std::ceil(sc.timeout_s / ep.control_dt_s));
@@ -235,46 +457,8 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       history.pop_front();
     std::vector<pipeline::PersonObservation> obs;
     if (rgbd) {
-      if (t >= next_frame - 1e-9) {
-        next_frame += 1.0 / ep.camera_hz;
-        const std::vector<RenderPerson> bodies =
-            walkers ? animator.update(walkers->walkers(), t) : std::vector<RenderPerson>{};
-        const perception::RgbdFrame frame = render(
-            *render_world, bodies, camera_intrinsics, perception::hsr_head_camera_pose(q, ep.head),
-            t, RenderParams{}, seed * 1000003ull + static_cast<uint64_t>(m.camera_frames));
-        if (frame_log) frame_log->add(frame, q);
-        const pipeline::FrontEndStep step = front_end->process(frame);
-        if (step.map_update) {
-          map_ms.push_back(step.map_update->total_ms);
-          ++m.map_frames;
-        }
-        if (step.map_changed) {
-          int64_t spurious = 0, missing = 0;
-          const auto& mapped = front_end->static_map()->occupancy();
-          const auto& true_sdf = static_field->values();
-          for (int64_t i = 0; i < occ.count(); ++i) {
-            spurious += mapped[i] && true_sdf[i] > kGhostDistance_m;
-            missing += !mapped[i] && occ[i];
-          }
-          m.map_spurious_voxels_max = std::max(m.map_spurious_voxels_max, spurious);
-          m.map_missing_voxels_max = std::max(m.map_missing_voxels_max, missing);
-        }
-        pipe.observe(step);
-        ++m.camera_frames;
-        const perception::PerceptionStep& ps = step.perception;
-        perception_ms.push_back(ps.segment_ms + ps.localize_ms + ps.track_ms);
-        // How often a locatable person was reported (a track within 0.5 m).
-        const std::set<int> locatable = locatable_people(frame, 300);
-        for (size_t b = 0; b < bodies.size(); ++b) {
-          if (!locatable.count(bodies[b].id)) continue;
-          ++m.person_frames_visible;
-          for (const perception::PersonTrack& tr : ps.tracks)
-            if ((tr.position_m - bodies[b].position_m).norm() <= 0.5) {
-              ++m.person_frames_reported;
-              break;
-            }
-        }
-      }
+      if (t >= camera->next_frame_s - 1e-9)
+        camera->frame(t, q, walkers.get(), ep, seed, occ, *static_field, pipe, m);
     } else if (walkers && history.front().first <= t - ep.perception_latency_s + 1e-9) {
       const auto& [ts, seen] = history.front();
       for (const auto& [id, p] : seen)
@@ -292,151 +476,52 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
         pipe.set_true_futures(std::move(futures), future_ids);
       }
       last = pipe.cycle(t, q, v);
-      if (last.plan.solves > 0) charged_ms.push_back(last.plan.charged_ms);
-      if (last.plan.action == planning::CycleAction::kEvaded && !evading) ++m.evasions;
-      evading = last.plan.evading;
-      if (last.plan.chosen_candidate >= 0) last_candidate = last.plan.chosen_candidate;
-      ++m.cycles;
-      cycle_ms.push_back(last.total_ms);
-      if (last.plan.solves > 0) plan_ms.push_back(last.total_ms);
-      m.budget_misses += last.plan.budget_missed;
-      last_action = planning::to_string(last.plan.action);
-      last_message = last.plan.message;
-      if (last.plan.action == planning::CycleAction::kStopped) ++m.stops;
-      if (last.plan.action == planning::CycleAction::kGoalReached) {
-        m.goal_reached = true;
-        m.time_to_goal_s = t;
-      }
+      log.add(last, t, m);
     }
 
     // Metrics at this instant.
-    robot->sphere_centres(q, &centres);
-    bool contact = false;
     double nearest_person = INFINITY;
-    bool person_counted = false;
-    for (size_t s = 0; s < centres.size(); ++s) {
-      const double r = robot->spheres()[s].radius_m;
-      const double d_static = static_field->distance(centres[s]) - r;
-      m.min_obstacle_clearance_m = std::min(m.min_obstacle_clearance_m, d_static);
-      bool hit = d_static < 0.0;
-      if (hit && !in_contact) ++m.obstacle_collisions;
-      for (size_t j = 0; j < people.size(); ++j) {
-        const Vec2& p = people[j];
-        const double d =
-            distance::cylinder_distance(
-                VerticalCylinder{p, walker_radius_m, pp.composite.person.height_m, 0.0},
-                centres[s]) -
-            r;
-        m.min_person_clearance_m = std::min(m.min_person_clearance_m, d);
-        nearest_person = std::min(nearest_person, d);
-        if (d < 0.0) {
-          if (!in_contact && !person_counted) {
-            person_counted = true;
-            ++m.person_collisions;
-            // Who closed in: the robot's and the person's speeds along the line between them.
-            const Vec2 n = (p - centres[s].head<2>()).normalized();
-            if (robot_velocity.dot(n) > -people_v[j].dot(n))
-              ++m.robot_into_person;
-            else
-              ++m.person_into_robot;
-          }
-          hit = true;
-        }
-      }
-      contact |= hit;
-    }
+    const bool contact = measure_contacts(
+        *robot, *static_field, q, people, people_v, robot_velocity, walker_radius_m,
+        pp.composite.person.height_m, in_contact, m, &nearest_person, &centres);
     if (contact && !in_contact) ++m.collisions;
     in_contact = contact;
     social.observe(nearest_person);
 
     if (ep.record && t >= next_record - 1e-9) {
       next_record += ep.record_period_s;
-      Frame f;
-      f.t_s = t;
-      f.q = q;
-      for (size_t s = 0; s < centres.size(); ++s)
-        f.spheres.emplace_back(centres[s].x(), centres[s].y(), robot->spheres()[s].radius_m);
-      f.people = people;
-      f.predictions_t0_s = last.predictions.t0_s;
-      f.predictions_dt_s = pp.composite.dt_s;
-      for (const auto& pr : last.predictions.people) f.predictions.push_back(pr.positions_m);
-      for (int g : last.chosen_goals)
-        f.chosen_goals.push_back(g >= 0 ? sc.person_goals_m[g] : Vec2(NAN, NAN));
-      if (pipe.planner().has_trajectory()) {
-        const planning::Trajectory& tr = pipe.planner().trajectory();
-        VecX qq;
-        for (double tt = t; tt <= tr.time(tr.size() - 1) + 1e-9; tt += 0.25) {
-          tr.at(tt, &qq);
-          f.plan.push_back(qq.head<2>());
-        }
-      }
+      Frame f = replay_frame(t, q, *robot, centres, people, last, pp.composite.dt_s, sc,
+                             pipe.planner(), walkers.get());
       f.collision = contact;
-      if (walkers)
-        for (const WalkerState& w : walkers->walkers())
-          if (w.present()) f.yielding.push_back(w.yielding ? 1 : 0);
-      f.evading = evading;
-      f.candidate = last_candidate;
-      f.action = last_action;
-      f.message = last_message;
+      f.evading = log.evading;
+      f.candidate = log.last_candidate;
+      f.action = log.last_action;
+      f.message = log.last_message;
       result.frames.push_back(std::move(f));
     }
     if (m.goal_reached) break;
 
-    // The robot tracks its trajectory within the velocity limits (holds when it has none).
     const double dt = ep.control_dt_s;
-    VecX q_next = q;
-    if (pipe.planner().has_trajectory()) {
-      VecX target;
-      pipe.planner().trajectory().at(t + dt, &target);
-      VecX d = target - q;
-      d[2] = gp::se2::wrap_angle(d[2]);
-      // Base translation limited in the body frame (the limits are body-frame velocities).
-      const double c = std::cos(q[2]), s = std::sin(q[2]);
-      double bx = c * d[0] + s * d[1], by = -s * d[0] + c * d[1];
-      bx = std::clamp(bx, -vmax[0] * dt, vmax[0] * dt);
-      by = std::clamp(by, -vmax[1] * dt, vmax[1] * dt);
-      d[0] = c * bx - s * by;
-      d[1] = s * bx + c * by;
-      for (int j = 2; j < 8; ++j) d[j] = std::clamp(d[j], -vmax[j] * dt, vmax[j] * dt);
-      q_next = q + d;
-      q_next[2] = gp::se2::wrap_angle(q_next[2]);
-      // The joints' mechanical stops (a GP-interpolated target may overshoot a limit slightly).
-      const auto& lim = robot->limits();
-      for (int j = 3; j < 8 && lim.lower.size() == 8; ++j)
-        q_next[j] = std::clamp(q_next[j], lim.lower[j], lim.upper[j]);
-    }
+    const VecX q_next =
+        pipe.planner().has_trajectory() ? track(pipe.planner().trajectory(), *robot, q, t, dt) : q;
     m.path_length_m += (q_next.head<2>() - q.head<2>()).norm();
     robot_velocity = (q_next.head<2>() - q.head<2>()) / dt;
     social.move(q_next.head<2>());
     v = body_velocity(q, q_next, dt);
     q = q_next;
-    if (walkers) {
-      std::vector<Disc> footprint;
-      if (ep.people_see_whole_robot) {
-        robot->sphere_centres(q, &centres);
-        for (size_t s = 0; s < centres.size(); ++s)
-          footprint.push_back(Disc{centres[s].head<2>(), robot->spheres()[s].radius_m});
-      } else {
-        footprint.push_back(Disc{q.head<2>(), ep.robot_footprint_m});
-      }
-      walkers->step(dt, footprint);
-    }
+    if (walkers) walkers->step(dt, footprint(*robot, q, ep, &centres));
   }
   // Social-navigation metrics over the run.
   social.finish(&m);
   if (walkers)
     for (const WalkerState& w : walkers->walkers()) m.forced_yields += w.forced_yields;
-  if (!charged_ms.empty()) m.charged_median_ms = median(charged_ms);
+  log.finish(m);
   m.replans = pipe.planner().replans();
   m.recoveries = pipe.planner().recoveries();
-  result.cycle_ms = cycle_ms;
-  if (!cycle_ms.empty()) {
-    m.cycle_median_ms = median(cycle_ms);
-    m.cycle_p99_ms = quantile(cycle_ms, 0.99);
-  }
-  if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
-  if (!perception_ms.empty()) m.perception_median_ms = median(perception_ms);
-  if (!map_ms.empty()) m.map_median_ms = median(map_ms);
+  result.cycle_ms = log.cycle_ms;
+  if (camera && !camera->perception_ms.empty())
+    m.perception_median_ms = median(camera->perception_ms);
+  if (camera && !camera->map_ms.empty()) m.map_median_ms = median(camera->map_ms);
   return result;
 }
 
