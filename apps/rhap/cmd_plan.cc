@@ -149,6 +149,13 @@ int run_plan(const PlanOptions& o) {
                         {"states", r.num_states},
                         {"total_time_s", r.total_time_s},
                         {"preset", o.preset}};
+    nlohmann::json steps = nlohmann::json::array();
+    for (const graph::SolveResult::Step& st : res.solve.log)
+      steps.push_back({{"iteration", st.iteration},
+                       {"cost", st.cost},
+                       {"lambda", st.lambda},
+                       {"rejected", st.rejected}});
+    j["solver_log"] = steps;  // one entry per accepted LM step
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << scene.name << " / " << robot->name() << ": " << planning::to_string(res.status)

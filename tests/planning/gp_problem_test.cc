@@ -37,7 +37,7 @@ TEST(GpProblem, LaysOutEachKindOfFactor) {
   p.obstacles(field, {0.2, 0.1}, 3, 1);
   p.velocity_limits({-Vec2(1, 1), Vec2(1, 1), 1e-3, 0.0, 2});
   std::vector<double> extra_times;
-  p.extra([&](int k, double t) {
+  p.extra([&](int, double t) {
     extra_times.push_back(t);
     return std::vector<std::shared_ptr<const graph::Factor>>{};
   });

@@ -62,9 +62,9 @@ TEST(PredictorRegistry, RefusesUnknownNamesListingTheAllowedOnes) {
   EXPECT_THROW(make_predictor("sof", c), Error);
   EXPECT_THROW(gp_predictor_preset("eth"), Error);
   EXPECT_EQ(gp_predictor_preset("thor").qc, GpPredictorParams::paper_thor().qc);
-  c = {};
-  c.rhap.qc = -1.0;
-  EXPECT_THROW(make_predictor("rhap", c), Error);
+  PredictorChoice bad;
+  bad.rhap.qc = -1.0;
+  EXPECT_THROW(make_predictor("rhap", bad), Error);
 }
 
 }  // namespace

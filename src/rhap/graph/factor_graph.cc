@@ -79,6 +79,32 @@ std::string FactorGraph::describe(int i) const {
   return s + ")";
 }
 
+std::string FactorGraph::describe(int i, const Values& values) const {
+  const Factor& f = *factors_[i];
+  std::vector<const VecX*> x;
+  for (int k : f.keys()) x.push_back(&values.at(k));
+  VecX e;
+  f.evaluate(x, &e, nullptr);
+  return describe(i) + ": cost " + format_number(0.5 * e.squaredNorm()) + ", max |e_j| " +
+         format_number(e.size() ? e.cwiseAbs().maxCoeff() : 0.0);
+}
+
+std::string FactorGraph::report(const Values& values) const {
+  std::vector<std::pair<double, int>> order;
+  for (int i = 0; i < size(); ++i) {
+    const Factor& f = *factors_[i];
+    std::vector<const VecX*> x;
+    for (int k : f.keys()) x.push_back(&values.at(k));
+    VecX e;
+    f.evaluate(x, &e, nullptr);
+    order.push_back({-0.5 * e.squaredNorm(), i});
+  }
+  std::sort(order.begin(), order.end());
+  std::string out;
+  for (const auto& [cost, i] : order) out += describe(i, values) + "\n";
+  return out;
+}
+
 int FactorGraph::bandwidth() const {
   int b = 0;
   for (const auto& f : factors_) {

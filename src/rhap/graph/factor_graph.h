@@ -58,6 +58,10 @@ class FactorGraph {
 
   // "factor #i 'name' (keys a, b)": how messages refer to factor i.
   std::string describe(int i) const;
+  // The same with the factor's current error at `values`: "… cost ½‖e‖² = c, max |e_j| = m".
+  std::string describe(int i, const Values& values) const;
+  // Every factor, one line each, most costly first (for debugging a graph that will not solve).
+  std::string report(const Values& values) const;
 
  private:
   // Residuals (and Jacobians when J is given) of every factor into (*e)[i], (*J)[i]; returns the

@@ -92,6 +92,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
                         " (values kept at the best iterate)");
     }
     bool first_try = true;
+    int rejected = 0;
     while (true) {
       sw.restart();
       const bool solved =
@@ -120,6 +121,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
         if (new_cost < cost) {
           const double decrease = cost - new_cost;
           const double relative = decrease / cost;
+          res.log.push_back({it, new_cost, lambda, rejected});
           std::swap(*values, ws.trial);
           graph.accept_trial(&ws.ne);
           cost = res.final_cost = new_cost;
@@ -154,6 +156,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
         }
       }
       first_try = false;
+      ++rejected;
       lambda *= c.lambda_factor;
       if (lambda > c.lambda_max) {
         std::string why = solved ? "no step lowered the cost" : ws.linear.message();
@@ -206,6 +209,14 @@ void GnParams::validate() const {
   check_tol(absolute_decrease_tol, w, "absolute_decrease_tol");
   check(max_iterations >= 1, w,
         "max_iterations must be >= 1, got " + std::to_string(max_iterations));
+}
+
+std::string SolveResult::brief() const {
+  std::string s = std::string(to_string(status)) + " after " + std::to_string(iterations) +
+                  " iterations (" + std::to_string(log.size()) + " accepted steps): cost " +
+                  num(initial_cost) + " -> " + num(final_cost) + ", " + to_string(linear_solver) +
+                  ", " + num(timings.total_ms) + " ms";
+  return s;
 }
 
 const char* to_string(SolveStatus status) {

@@ -97,7 +97,19 @@ struct SolveResult {
     double total_ms = 0.0;
   } timings;
 
+  // One entry per accepted step: its iteration, the cost after it, the λ it was taken with (0 for
+  // Gauss–Newton) and how many trial steps were rejected (λ raised) before it.
+  struct Step {
+    int iteration = 0;
+    double cost = 0.0;
+    double lambda = 0.0;
+    int rejected = 0;
+  };
+  std::vector<Step> log;
+
   bool ok() const { return status == SolveStatus::kConverged; }
+  // One line, as Ceres' Summary::BriefReport: status, iterations, cost, linear solver, time.
+  std::string brief() const;
 };
 
 // Allocations reused across iterations and across solves (keep one per receding-horizon loop).
