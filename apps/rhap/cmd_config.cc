@@ -1,6 +1,7 @@
 // rhap config defaults [SECTION]
 // Every tunable parameter with its default and documentation, as the YAML that `--config FILE`
-// reads (rhap plan: planner; rhap predict eval: predictor). A file lists only what it changes.
+// reads (rhap plan: planner; rhap predict eval: predictor; rhap sim: receding_horizon and
+// predictor). A file lists only what it changes.
 #include <iostream>
 
 #include "commands.h"
@@ -10,7 +11,9 @@
 
 namespace rhap::cli {
 
-std::vector<std::string> config_section_names() { return {"planner", "predictor"}; }
+std::vector<std::string> config_section_names() {
+  return {"planner", "receding_horizon", "predictor"};
+}
 
 std::string config_section_yaml(const std::string& name) {
   if (name == "planner")
@@ -22,7 +25,12 @@ std::string config_section_yaml(const std::string& name) {
     return io::params_to_yaml("predictor", to_tree(prediction::GpPredictorParams{}),
                               "prediction::GpPredictorParams (rhap predict eval: rhap and its "
                               "ablations; applied over --preset, before the single options)");
-  throw Error("rhap config defaults: unknown section '" + name + "'; use planner or predictor");
+  if (name == "receding_horizon")
+    return io::params_to_yaml("receding_horizon", to_tree(planning::RecedingHorizonParams{}),
+                              "planning::RecedingHorizonParams (rhap sim: applied last over the "
+                              "closed loop's settings, its planner included)");
+  throw Error("rhap config defaults: unknown section '" + name +
+              "'; use planner, receding_horizon or predictor");
 }
 
 Command add_config(CLI::App& root) {
@@ -30,7 +38,8 @@ Command add_config(CLI::App& root) {
   CLI::App* app = root.add_subcommand("config", "Parameters and their defaults");
   CLI::App* defaults = app->add_subcommand(
       "defaults", "Print every parameter with its default and documentation as YAML");
-  defaults->add_option("section", *section, "planner or predictor (default: all)");
+  defaults->add_option("section", *section,
+                       "planner, receding_horizon or predictor (default: all)");
   app->require_subcommand(1);
   return {app, [section] {
             std::vector<std::string> names = config_section_names();

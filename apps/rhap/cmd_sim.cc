@@ -12,6 +12,7 @@
 
 #include "bar_plot.h"
 #include "commands.h"
+#include "config_sections.h"
 #include "output_path.h"
 #include "replay_html.h"
 #include "rhap/core/error.h"
@@ -47,6 +48,7 @@ struct SimOptions {
   int detect_every = 1;
   double camera_hz = 10.0;
   std::string record_frames;  // rgbd, one run: write its camera frames here
+  std::string config;         // receding_horizon and predictor sections
   std::string html;
   std::string scenario_dir;  // empty: sim::scenario_dirs()
 };
@@ -131,6 +133,16 @@ int run_sim(const SimOptions& o) {
   e.backend = o.backend;
   e.detect_every = o.detect_every;
   e.camera_hz = o.camera_hz;
+  if (!o.config.empty()) {
+    const auto sections = io::read_params_yaml(o.config, config_section_names());
+    e.receding_horizon_config = io::params_section(sections, "receding_horizon");
+    e.predictor_config = io::params_section(sections, "predictor");
+    // Fail before any run, naming the file.
+    pipeline::PipelineParams trial = pipeline::PipelineParams::hsr_among_people();
+    from_tree(e.receding_horizon_config, &trial.planner, o.config + ": receding_horizon");
+    from_tree(e.predictor_config, &trial.predictor, o.config + ": predictor");
+    trial.validate();
+  }
   ep.progress = [](const sim::EpisodeResult& r, sim::Sensing sensing, int done, int total) {
     std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "
               << r.method << ", " << sim::to_string(sensing) << ", seed " << r.seed << ": "
@@ -217,6 +229,9 @@ Command add_sim(CLI::App& root) {
                   "(frames.csv + PNGs; replay with rhap_driver)");
   app->add_option("--camera-hz", o->camera_hz, "rgbd: camera frames per second")
       ->capture_default_str();
+  app->add_option("--config", o->config,
+                  "YAML whose receding_horizon and predictor sections change the closed loop's "
+                  "settings, applied last (rhap config defaults)");
   app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");
   app->add_option("--html", o->html, "write a self-contained replay of seed 0 of each run");
   return {app, [o] { return run_sim(*o); }};

@@ -6,6 +6,7 @@
 #include "rhap/core/params.h"
 #include "rhap/io/params_yaml.h"
 #include "rhap/planning/planner.h"
+#include "rhap/planning/receding_horizon.h"
 #include "rhap/prediction/gp_predictor.h"
 
 namespace rhap::cli {

@@ -34,4 +34,13 @@ printf 'predictor:\n  qc: -1\n' >"$dir/neg.yaml"
 expect 2 "qc = -1 must be" -- "$rhap" predict eval --dataset "$dir/walk.csv" --methods rhap --config "$dir/neg.yaml"
 expect 2 "no such file" -- "$rhap" plan --scene "$scene" --robot point --config "$dir/missing.yaml"
 expect 2 "unknown section 'x'" -- "$rhap" config defaults x
+"$rhap" config defaults receding_horizon >"$dir/rh.yaml" 2>/dev/null
+check 'grep -q "^receding_horizon:" "$dir/rh.yaml" && grep -q "^  evasion:" "$dir/rh.yaml"' \
+  "config defaults receding_horizon prints the planner, its solves and its evasion"
+printf 'receding_horizon:\n  evasion: {enable: false}\n' >"$dir/rh_typo.yaml"
+expect 2 "rh_typo.yaml: receding_horizon.evasion: unknown key 'enable'" -- \
+  "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/rh_typo.yaml"
+printf 'receding_horizon:\n  budget_clock: sundial\n' >"$dir/clock.yaml"
+expect 2 "budget clock 'sundial' is unknown" -- \
+  "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/clock.yaml"
 exit $fail

@@ -9,6 +9,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/planning/planner.h"
+#include "rhap/planning/receding_horizon.h"
 #include "rhap/prediction/gp_predictor.h"
 
 namespace rhap::io {
@@ -50,6 +51,21 @@ TEST(ParamsYaml, DefaultsWrittenAsYamlReadBackUnchanged) {
   EXPECT_FALSE(p.use_calibrated_intention);
   EXPECT_EQ(q.lm.lambda_initial, 1.0);
   EXPECT_EQ(q.lm.linear_solver, graph::LinearSolverType::kAuto);
+}
+
+TEST(ParamsYaml, TheRecedingHorizonWithItsListsAndChoicesRoundTrips) {
+  planning::RecedingHorizonParams rh;
+  rh.budget_clock = planning::BudgetClock::kModel;
+  rh.evasion.radii_m = {0.5, 1.5};
+  rh.planner.lm.linear_solver = graph::LinearSolverType::kSparse;
+  const std::string path = write_file("rh", params_to_yaml("receding_horizon", to_tree(rh)));
+  const auto sections = read_params_yaml(path, {"receding_horizon"});
+  planning::RecedingHorizonParams back;
+  from_tree(params_section(sections, "receding_horizon"), &back, path);
+  expect_same(to_tree(back), to_tree(rh));
+  EXPECT_EQ(back.budget_clock, planning::BudgetClock::kModel);
+  EXPECT_EQ(back.evasion.radii_m, (std::vector<double>{0.5, 1.5}));
+  EXPECT_EQ(back.planner.lm.linear_solver, graph::LinearSolverType::kSparse);
 }
 
 TEST(ParamsYaml, AFileChangesOnlyWhatItLists) {

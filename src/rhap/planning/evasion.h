@@ -29,6 +29,20 @@ struct EvasionParams {
   // this much more than holding still (the robot never hands out a plan that is predicted to come
   // closer to anything than standing where it is would).
   double escape_gain_m = 0.02;
+  template <class V>
+  void visit(V& v) {
+    v.field("enabled", enabled, "false: no evasion (stop when no plan exists)");
+    v.field("threat_horizon_s", threat_horizon_s, "evade when holding still comes closer ...");
+    v.field("threat_clearance_m", threat_clearance_m,
+            "... than this to something within the horizon");
+    v.field("radii_m", radii_m, "base offsets tried ...");
+    v.field("directions", directions, "... in this many directions each");
+    v.field("hold_s", hold_s, "a waypoint must stay free this long after arrival");
+    v.field("sample_dt_s", sample_dt_s, "time step of the clearance scan");
+    v.field("max_tries", max_tries, "best-ranked targets handed to GPMP2 per cycle");
+    v.field("escape_gain_m", escape_gain_m,
+            "escape when a plan keeps this much more clearance than holding");
+  }
   void validate() const;
 };
 

@@ -44,6 +44,14 @@ void RecedingHorizonParams::validate() const {
   evasion.validate();
 }
 
+const char* to_string(BudgetClock c) { return c == BudgetClock::kModel ? "model" : "wall"; }
+
+BudgetClock parse_budget_clock(const std::string& name) {
+  if (name == "wall") return BudgetClock::kWall;
+  if (name == "model") return BudgetClock::kModel;
+  throw Error("budget clock '" + name + "' is unknown; use wall or model");
+}
+
 const char* to_string(CycleAction a) {
   switch (a) {
     case CycleAction::kGoalReached:

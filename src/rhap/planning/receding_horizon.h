@@ -39,6 +39,9 @@ enum class BudgetClock {
   kWall,   // measured wall-clock time of the cycle's solves (a real robot)
   kModel,  // Σ over solves of LM iterations × support states × model_ms_per_state_iteration
 };
+const char* to_string(BudgetClock c);
+// "wall" | "model" (rhap::Error otherwise).
+BudgetClock parse_budget_clock(const std::string& name);
 
 struct RecedingHorizonParams {
   PlannerParams planner = PlannerParams::rhap_hsr();  // each solve
@@ -72,6 +75,40 @@ struct RecedingHorizonParams {
   double switch_clearance_m = 0.1;
   double switch_cost_fraction = 0.2;
   EvasionParams evasion;
+  template <class V>
+  void visit(V& v) {
+    v.group("planner", planner, "each solve (planning::PlannerParams; default rhap_hsr)");
+    v.field("support_dt_s", support_dt_s, "spacing of support states");
+    v.field("min_states", min_states, "support states of a plan, at least ...");
+    v.field("max_states", max_states, "... and at most (longer plans get a wider spacing)");
+    v.field("speed_fraction", speed_fraction,
+            "the time estimate drives each joint at this × its limit");
+    v.field("min_time_s", min_time_s, "shortest plan duration");
+    v.field("max_failed_attempts", max_failed_attempts,
+            "failures in a row before a straight-line restart");
+    v.field("keep_abs_tolerance", keep_abs_tolerance,
+            "absolute slack of the keep test (cost units)");
+    v.field("check_per_interval", check_per_interval, "dense collision check resolution");
+    v.field("goal_position_tol_m", goal_position_tol_m, "at the goal: base position within this");
+    v.field("goal_yaw_tol_rad", goal_yaw_tol_rad, "... yaw within this");
+    v.field("goal_joint_tol", goal_joint_tol, "... every other joint within this");
+    v.field("cycle_budget_ms", cycle_budget_ms, "a re-plan slower than this is discarded");
+    v.choice(
+        "budget_clock", budget_clock, [](BudgetClock c) { return to_string(c); },
+        parse_budget_clock, "wall or model");
+    v.field("model_ms_per_state_iteration", model_ms_per_state_iteration,
+            "model clock: cost of one LM iteration per support state");
+    v.field("candidates", candidates, "initialisations optimised per re-plan");
+    v.field("candidate_threads", candidate_threads, "threads for them (0: the OpenMP setting)");
+    v.field("pass_margin_m", pass_margin_m,
+            "left/right candidates pass an obstacle with this margin");
+    v.field("comfort_clearance_m", comfort_clearance_m,
+            "candidates with this clearance are preferred");
+    v.field("switch_clearance_m", switch_clearance_m,
+            "another candidate replaces the shifted plan with this much more clearance ...");
+    v.field("switch_cost_fraction", switch_cost_fraction, "... or a cost lower by this fraction");
+    v.group("evasion", evasion, "escaping a threat when no plan reaches the goal");
+  }
   void validate() const;
 };
 

@@ -115,6 +115,8 @@ pipeline::PipelineParams pipeline_params(pipeline::PredictionMode mode, const Ep
   pp.composite.radius_growth_mps = ep.radius_growth_mps;
   pp.predictor.use_robot = ep.predictor_robot_factor;
   pp.predictor.speed_prior = ep.speed_prior;
+  from_tree(ep.receding_horizon_config, &pp.planner, "--config: receding_horizon");
+  from_tree(ep.predictor_config, &pp.predictor, "--config: predictor");
   return pp;
 }
 

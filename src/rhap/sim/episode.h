@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rhap/core/params.h"
 #include "rhap/io/scenario.h"
 #include "rhap/perception/camera.h"
 #include "rhap/pipeline/predictive_planner.h"
@@ -69,6 +70,9 @@ struct EpisodeParams {
   // kRgbd: also write every rendered camera frame, with the robot's configuration, to this folder
   // (io/rgbd_sequence.h; empty: none), a log a robot driver can replay (examples/driver/).
   std::string record_frames_dir;
+  // Parameter files' sections (core/params.h; rhap sim --config), applied last over the closed
+  // loop's receding-horizon planner and predictor: only the keys they hold change.
+  ParamTree receding_horizon_config, predictor_config;
   double record_period_s = 0.2;
 };
 
