@@ -419,28 +419,40 @@ Command add_predict(CLI::App& root) {
                    "YAML whose predictor section overrides the preset for rhap and its ablations "
                    "(rhap config defaults predictor); the single options below apply after it");
   eval->add_option("--k", o->k, "hypotheses scored by kADE / kFDE / NLL")->default_val(3);
-  eval->add_option("--qc", o->qc, "override the rhap GP prior's Qc");
+  eval->add_option("--qc", o->qc,
+                   "override the rhap GP prior's Qc (unset: the preset's or config's value)");
   eval->add_option("--min-goal-probability", o->min_goal_probability,
-                   "rhap: drop the goal factor below this MAP probability");
+                   "rhap: drop the goal factor below this MAP probability (unset: the preset's or "
+                   "config's value)");
   eval->add_option("--max-goal-bearing", o->max_goal_bearing_deg,
                    "rhap: drop the goal factor when the MAP goal is more than this many degrees "
-                   "off the heading");
+                   "off the heading (unset: the preset's or config's value)");
   eval->add_option("--goal-lambda", o->goal_lambda,
-                   "rhap: λ (1/rad) of the calibrated heading likelihood");
+                   "rhap: λ (1/rad) of the calibrated heading likelihood (unset: the preset's or "
+                   "config's value)");
   eval->add_option("--none-prior", o->none_prior,
-                   "rhap: prior probability that the person heads for none of the goals");
-  eval->add_option("--goal-sigma", o->goal_sigma, "rhap: σ (m) of the goal factor");
+                   "rhap: prior probability that the person heads for none of the goals (unset: "
+                   "the preset's or config's value)");
+  eval->add_option("--goal-sigma", o->goal_sigma,
+                   "rhap: σ (m) of the goal factor (unset: the preset's or config's value)");
   eval->add_option("--goal-velocity-sigma", o->goal_velocity_sigma,
-                   "rhap: σ (m/s) of the zero-velocity prior at the goal (0 = velocity free)");
+                   "rhap: σ (m/s) of the zero-velocity prior at the goal (0 = velocity free) "
+                   "(unset: the preset's or config's value)");
   eval->add_option("--goal-radius", o->goal_radius,
-                   "rhap: people stop this far (m) before the goal point, on their path");
+                   "rhap: people stop this far (m) before the goal point, on their path (unset: "
+                   "the preset's or config's value)");
   eval->add_option("--route-epsilon", o->route_epsilon,
-                   "rhap: ε (m) for goal hypotheses that start on a walking path");
+                   "rhap: ε (m) for goal hypotheses that start on a walking path (unset: the "
+                   "preset's or config's value)");
   eval->add_option("--obstacle-epsilon", o->obstacle_epsilon,
-                   "rhap: ε (m), the distance from obstacles where their hinge starts");
-  eval->add_option("--max-goals", o->max_goals, "rhap: goals solved as hypotheses besides none");
+                   "rhap: ε (m), the distance from obstacles where their hinge starts (unset: the "
+                   "preset's or config's value)");
+  eval->add_option(
+      "--max-goals", o->max_goals,
+      "rhap: goals solved as hypotheses besides none (unset: the preset's or config's value)");
   eval->add_option("--velocity-steps", o->velocity_steps,
-                   "rhap: start velocity = mean over the last this many steps");
+                   "rhap: start velocity = mean over the last this many steps (unset: the preset's "
+                   "or config's value)");
   eval->add_option("--shard", o->shard, "evaluate problems k, k+N, … (k/N)")->default_val("0/1");
   eval->add_option("--out", o->out, "also write the mergeable table JSON here");
   eval->add_option("--plot", o->plot, "draw ADE and FDE against the horizon to this PNG");

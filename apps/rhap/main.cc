@@ -9,6 +9,8 @@
 int main(int argc, char** argv) {
   CLI::App root{"rhap — predictive whole-body motion planning among people"};
   root.require_subcommand(1);
+  // Every option's --help line shows its default (subcommands inherit this).
+  root.option_defaults()->always_capture_default();
   // Nested commands (bench predict) come before their parent so the dispatch finds them first.
   const rhap::cli::Command bench = rhap::cli::add_bench(root);
   std::vector<rhap::cli::Command> commands = {
