@@ -48,6 +48,7 @@ done
 "$rhap" plan --scene "${2:-.}/examples/scenes/hsr_table_reach.yaml" --time 2 --json >"$dir/fast.json" 2>/dev/null
 check 'grep -q "\"status\": \"over_velocity_limit\"" "$dir/fast.json" && grep -q "\"collision_free\": false" "$dir/fast.json"' \
   "rhap plan: a table reach in 2 s is over_velocity_limit, not collision_free"
+check 'grep -q "needs at least 18.82" "$dir/fast.json"' "… and says the move needs at least 18.8 s at the limits"
 # A scene whose voxel count wraps in 64 bits is refused (it used to crash in mark_box).
 printf 'dimensions: 2\nsize: [4294967296, 4294967296]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\nboxes:\n  - {min: [0, 0], max: [1, 1]}\n' > "$dir/huge.yaml"
 expect 2 "voxels" -- "$rhap" plan --scene "$dir/huge.yaml" --robot point --start "0.5, 0.5" --goal "0.6, 0.6" --time 5

@@ -170,6 +170,8 @@ TEST(Planner, TooFastIsNotCollisionFree) {
   EXPECT_GT(fast.check.max_velocity_ratio, 1.5);
   EXPECT_FALSE(fast.collision_free());
   EXPECT_NE(fast.brief().find("over_velocity_limit"), std::string::npos);
+  // 2 m at the base's 0.17 m/s takes at least 11.8 s: the message says so.
+  EXPECT_NE(fast.message.find("needs at least 11.7647 s"), std::string::npos) << fast.message;
 }
 
 TEST(Planner, TryPlanReturnsAStatusForABadRequest) {

@@ -6,6 +6,7 @@
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/gp/constant_velocity.h"
+#include "rhap/gp/se2.h"
 #include "rhap/planning/gp_problem.h"
 
 namespace rhap::planning {
@@ -82,6 +83,29 @@ const char* to_string(PlanStatus s) {
   }
   return "unknown";
 }
+
+namespace {
+
+// A lower bound on the duration of start → goal within the velocity limits: every joint at its
+// limit the whole way (a planar base's translation at its faster axis), the slowest joint decides.
+double minimum_duration_s(const robot::RobotModel& robot, const VecX& start, const VecX& goal) {
+  const VecX& vmax = robot.limits().velocity_max;
+  double t = 0.0;
+  int j0 = 0;
+  if (robot.base_type() == robot::BaseType::kPlanarSE2) {
+    const double v = std::max(vmax[0], vmax[1]);
+    if (std::isfinite(v) && v > 0) t = (goal.head<2>() - start.head<2>()).norm() / v;
+    if (std::isfinite(vmax[2]) && vmax[2] > 0)
+      t = std::max(t, std::abs(gp::se2::wrap_angle(goal[2] - start[2])) / vmax[2]);
+    j0 = 3;
+  }
+  for (int j = j0; j < vmax.size(); ++j)
+    if (std::isfinite(vmax[j]) && vmax[j] > 0)
+      t = std::max(t, std::abs(goal[j] - start[j]) / vmax[j]);
+  return t;
+}
+
+}  // namespace
 
 template <int D>
 Planner<D>::Planner(std::shared_ptr<const robot::RobotModel> robot,
@@ -211,7 +235,14 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
   } else if (!result.check.within_velocity_limits()) {
     result.status = PlanStatus::kOverVelocityLimit;
     msg << "collision-free, but a joint moves at " << result.check.max_velocity_ratio
-        << "x its velocity limit; do not execute (more time or more states may help)";
+        << "x its velocity limit; do not execute";
+    const double t_min = minimum_duration_s(*robot_, r.start_q, r.goal_q);
+    if (r.total_time_s < t_min) {
+      msg << " (the move needs at least " << t_min << " s at the limits; " << r.total_time_s
+          << " s were asked)";
+    } else {
+      msg << " (more time or more states may help)";
+    }
   } else {
     result.status = PlanStatus::kCollisionFree;
     msg << "collision-free, min clearance " << result.check.min_clearance_m << " m";
