@@ -117,7 +117,11 @@ DatasetInput load_dataset_input(const DatasetOptions& o, bool with_map) {
     check(!in.goals_m.empty(), o.goals_path, "no goal lies near the tracks (see --goal-margin)");
     in.goal_prior.assign(in.goals_m.size(), 1.0 / static_cast<double>(in.goals_m.size()));
   } else {
-    in.goal_map = discover_goals(in.dataset, in.min_m, in.max_m, o.goal_map);
+    try {
+      in.goal_map = discover_goals(in.dataset, in.min_m, in.max_m, o.goal_map);
+    } catch (const Error& e) {
+      throw Error(o.path + ": goal discovery (no --goals given): " + e.what());
+    }
     in.goals_m = in.goal_map->goal_positions();
     in.goal_prior = in.goal_map->goal_priors();
     in.goals_discovered = true;

@@ -44,6 +44,9 @@ done
 for bad in "--time 0" "--time -5" "--time nan"; do
   expect 2 "time" -- "$rhap" plan --scene "$scene" $bad
 done
+# A one-line track file cannot cover a goal map: the error names the file.
+printf 't_s,id,x_m,y_m\n0,1,1,1\n' >"$dir/one.csv"
+expect 2 "one.csv: goal discovery" -- "$rhap" predict eval --dataset "$dir/one.csv"
 # A collision-free plan that is too fast for the robot is not called collision_free.
 "$rhap" plan --scene "${2:-.}/examples/scenes/hsr_table_reach.yaml" --time 2 --json >"$dir/fast.json" 2>/dev/null
 check 'grep -q "\"status\": \"over_velocity_limit\"" "$dir/fast.json" && grep -q "\"collision_free\": false" "$dir/fast.json"' \

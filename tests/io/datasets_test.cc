@@ -59,6 +59,10 @@ TEST(AtlasNdjson, ErrorsNameFileAndLine) {
   EXPECT_NE(bad(ok + "{\"track\": {\"f\": 2, \"p\": 1, \"x\": NaN, \"y\": 0}}").find("JSON"),
             std::string::npos);
   EXPECT_NE(bad(ok + "{\"robot\": {}}").find("unknown record type"), std::string::npos);
+  // A number beyond double's range is bad input (it was an internal error, exit 1).
+  EXPECT_NE(bad(ok + "{\"track\": {\"f\": 2, \"p\": 1, \"x\": 1e999, \"y\": 0}}")
+                .find("bad.ndjson:2: not valid JSON"),
+            std::string::npos);
   EXPECT_NE(bad(ok + "{\"track\": {\"f\": 1, \"p\": 1, \"x\": 1, \"y\": 0}}").find("different"),
             std::string::npos);
   EXPECT_NE(bad(ok + "{\"track\": {\"f\": 0, \"p\": 1, \"x\": 1, \"y\": 0}}").find("back in time"),

@@ -368,9 +368,10 @@ TEST_F(RosMapTest, YamlErrors) {
                {p, "'scale' is not supported", "trinary"});
   expect_error([&] { read_ros_map(yaml("m.pgm", "mode: fancy\n")); }, {p, "'mode'", "fancy"});
   expect_error([&] { read_ros_map(yaml("m.pgm", "negate: 2\n")); }, {p, "'negate'", "0 or 1"});
-  for (const std::string res : {"0", "-0.05"}) {
+  // Outside 0.1 mm … 100 m per pixel distances underflow to 0 or overflow (1e-300, 1e308).
+  for (const std::string res : {"0", "-0.05", "1e-300", "0.00009", "1e308", "101"}) {
     expect_error([&] { read_ros_map(yaml("m.pgm", "", "[0, 0, 0]", res)); },
-                 {p, "'resolution'", "> 0"});
+                 {p, "'resolution'", "[0.0001, 100]"});
   }
   expect_error([&] { read_ros_map(yaml("m.pgm", "", "[0, 0, 0]", "fine")); },
                {p, "'resolution'", "number", "fine"});

@@ -117,6 +117,8 @@ void expect_error(const std::string& urdf, const std::string& yaml,
 
 TEST(UrdfRobot, SphereYamlErrorsNameTheFileAndTheProblem) {
   const std::string urdf = testing::kTreeUrdf;
+  // A complex key is bad input, not an internal error.
+  expect_error(urdf, "? [a, b]\n: 1\nspheres: []\n", {"spheres.yaml", "plain names"});
   expect_error(urdf, "spheres:\n  - {link: nowhere, centre: [0, 0, 0], radius: 0.1}\n",
                {"spheres.yaml", "spheres[0]", "unknown link 'nowhere'"});
   expect_error(urdf, "spheres:\n  - {link: a, centre: [0, 0, 0]}\n",

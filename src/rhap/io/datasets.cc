@@ -181,7 +181,7 @@ Dataset read_atlas_ndjson(const std::string& path, double frame_period_s) {
     nlohmann::json record;
     try {
       record = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // malformed, or a number out of range
       throw Error(where + ": not valid JSON (" + std::string(e.what()) + ")");
     }
     if (!record.is_object() || record.size() != 1) {

@@ -305,9 +305,10 @@ RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options) 
       have_image = true;
     } else if (key == "resolution") {
       map.resolution_m = yaml_number(v, key, yaml_path);
-      if (map.resolution_m <= 0.0) {
+      // 0.1 mm to 100 m per pixel: beyond, distances underflow to 0 or overflow to infinity.
+      if (!(map.resolution_m >= 1e-4 && map.resolution_m <= 100.0)) {
         throw Error(yaml_path + ": 'resolution' is " + v.Scalar() +
-                    "; it must be > 0 (metres per pixel)");
+                    "; it must lie in [0.0001, 100] (metres per pixel)");
       }
       have_resolution = true;
     } else if (key == "origin") {

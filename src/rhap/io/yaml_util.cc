@@ -25,7 +25,8 @@ void YamlReader::check_keys(const YAML::Node& node,
                             std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail("", "expected a map of keys");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail("", "keys must be plain names (a complex key '? …' is not)");
+    const std::string key = kv.first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok |= key == a;
     if (!ok) {

@@ -38,7 +38,8 @@ void check_map_keys(const YAML::Node& node, const std::vector<std::string>& allo
                     const std::string& where) {
   check(node.IsMap(), where, "expected a mapping with keys from {" + join(allowed) + "}");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    check(kv.first.IsScalar(), where, "keys must be plain names (a complex key '? …' is not)");
+    const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       throw Error(where + ": unknown key '" + key + "' (allowed: " + join(allowed) + ")");
     }
