@@ -116,7 +116,13 @@ std::string lower(std::string s) {
 GrayImage read_with_opencv(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": map image not found");
-  const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat m;
+  try {
+    m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {  // e.g. a header promising more pixels than OpenCV allows
+    throw Error(path + ": OpenCV refused the map image (" + e.err +
+                "; it reads at most 2^30 pixels, CV_IO_MAX_IMAGE_PIXELS)");
+  }
   if (m.empty()) {
     throw Error(path + ": OpenCV could not decode the map image; use PGM (P5/P2) or an image " +
                 "format OpenCV reads (PNG, BMP, ...)");
