@@ -258,3 +258,26 @@ TEST(WalkerDataset, GoalDiscoveryFindsTheTrueGoalsAndRhapBeatsCvm) {
 
 }  // namespace
 }  // namespace rhap::sim
+
+namespace rhap::sim {
+namespace {
+
+TEST(WalkerDataset, RefusesRecordingsWithoutBound) {
+  const auto sdf = arena_sdf();
+  WalkerDatasetParams wp;
+  wp.duration_s = 6e10;  // --minutes 1e9
+  EXPECT_THROW(generate_walker_dataset(sdf, oxford_ihm_goals(), wp, 1), Error);
+  wp.duration_s = 10.0;
+  wp.walkers = 100000;  // far more people than the 43 m² of floor hold
+  try {
+    generate_walker_dataset(sdf, oxford_ihm_goals(), wp, 1);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("at most one per m²"), std::string::npos) << e.what();
+  }
+  wp.walkers = 20;  // crowded but possible
+  EXPECT_NO_THROW(generate_walker_dataset(sdf, oxford_ihm_goals(), wp, 1));
+}
+
+}  // namespace
+}  // namespace rhap::sim

@@ -1,5 +1,6 @@
 #include "rhap/sim/walker_dataset.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -9,7 +10,9 @@ namespace rhap::sim {
 
 void WalkerDatasetParams::validate() const {
   const std::string where = "WalkerDatasetParams";
-  check(std::isfinite(duration_s) && duration_s > 0, where, "duration_s must be > 0");
+  check(std::isfinite(duration_s) && duration_s > 0 && duration_s <= 86400.0, where,
+        "duration_s = " + format_number(duration_s) +
+            " must lie in (0, 86400] (a day; longer: several seeds)");
   check(walkers >= 1, where, "walkers must be >= 1");
   check(std::isfinite(sample_period_s) && sample_period_s > 0, where,
         "sample_period_s must be > 0");
@@ -27,6 +30,14 @@ WalkerDataset generate_walker_dataset(const grid::Grid<float, 2>& sdf_m,
                                       const WalkerDatasetParams& params, uint64_t seed) {
   params.validate();
   check(goals_m.size() >= 2, "generate_walker_dataset", "needs at least two goals");
+  // People need room to walk: at most one per square metre of free floor.
+  int64_t free_cells = 0;
+  for (int64_t i = 0; i < sdf_m.count(); ++i) free_cells += sdf_m[i] > 0.0f;
+  const Vec2 cell = sdf_m.geometry().voxel_size_m;
+  const double free_m2 = static_cast<double>(free_cells) * cell.x() * cell.y();
+  check(params.walkers <= std::max(1.0, free_m2), "generate_walker_dataset",
+        std::to_string(params.walkers) + " walkers on " + format_number(std::round(free_m2)) +
+            " m² of free floor: at most one per m² can walk");
   WalkerWorld world(sdf_m, goals_m, params.walker, seed);
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_int_distribution<int> goal(0, static_cast<int>(goals_m.size()) - 1);
