@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "graph/graph_test_problems.h"
-#include "rhap/core/error.h"
 #include "peers/ceres_bridge.h"
+#include "rhap/core/error.h"
 
 namespace rhap::graph {
 namespace {

@@ -8,11 +8,11 @@
 // cost within 1e-6 relative, states within 1e-5).
 #include <gtest/gtest.h>
 
+#include "peers/ceres_bridge.h"
 #include "rhap/distance/grid_field.h"
 #include "rhap/io/scene.h"
 #include "rhap/planning/planner.h"
 #include "rhap/robot/point_robot.h"
-#include "peers/ceres_bridge.h"
 
 namespace rhap::planning {
 namespace {
