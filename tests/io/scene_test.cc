@@ -64,6 +64,7 @@ TEST(Scene, RejectsUnknownKeysAndBadValues) {
   const std::string ok = "dimensions: 2\nsize: [10, 10]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\n";
   expect_error(ok + "colour: red\n", "colour");
   expect_error(ok + "? [a, b]\n: 1\n", "plain names");  // a complex key (was an internal error)
+  expect_error(ok + "&again dimensions: 3\n", "dimensions: appears twice");  // silently one of two
   expect_error(ok + "boxes:\n  - {min: [0, 0], max: [1]}\n", "boxes[0].max");
   expect_error(ok + "boxes:\n  - {min: [2, 0], max: [1, 1]}\n", "boxes[0]");
   expect_error(ok + "boxes:\n  - {min: [0, 0], max: [1, 1], height: 2}\n", "height");

@@ -1,5 +1,6 @@
 #include "rhap/io/yaml_util.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -24,9 +25,12 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
 void YamlReader::check_keys(const YAML::Node& node,
                             std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail("", "expected a map of keys");
+  std::vector<std::string> seen;
   for (const auto& kv : node) {
     if (!kv.first.IsScalar()) fail("", "keys must be plain names (a complex key '? …' is not)");
     const std::string key = kv.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) fail(key, "appears twice");
+    seen.push_back(key);
     bool ok = false;
     for (const char* a : allowed) ok |= key == a;
     if (!ok) {
