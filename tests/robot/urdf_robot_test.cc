@@ -119,6 +119,7 @@ TEST(UrdfRobot, SphereYamlErrorsNameTheFileAndTheProblem) {
   const std::string urdf = testing::kTreeUrdf;
   // A complex key is bad input, not an internal error.
   expect_error(urdf, "? [a, b]\n: 1\nspheres: []\n", {"spheres.yaml", "plain names"});
+  expect_error(urdf, "name: a\nname: b\nspheres: []\n", {"spheres.yaml", "'name' appears twice"});
   expect_error(urdf, "spheres:\n  - {link: nowhere, centre: [0, 0, 0], radius: 0.1}\n",
                {"spheres.yaml", "spheres[0]", "unknown link 'nowhere'"});
   expect_error(urdf, "spheres:\n  - {link: a, centre: [0, 0, 0]}\n",

@@ -37,9 +37,13 @@ std::string join(const std::vector<std::string>& items) {
 void check_map_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
                     const std::string& where) {
   check(node.IsMap(), where, "expected a mapping with keys from {" + join(allowed) + "}");
+  std::vector<std::string> seen;
   for (const auto& kv : node) {
     check(kv.first.IsScalar(), where, "keys must be plain names (a complex key '? …' is not)");
     const std::string key = kv.first.Scalar();
+    check(std::find(seen.begin(), seen.end(), key) == seen.end(), where,
+          "key '" + key + "' appears twice");
+    seen.push_back(key);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       throw Error(where + ": unknown key '" + key + "' (allowed: " + join(allowed) + ")");
     }
