@@ -53,11 +53,8 @@ int run(const Options& o) {
         "true-future needs a simulator; use none, cvm or rhap");
   pipeline::PredictivePlanner planner(robot, static_field, floor_field, sc.person_goals_m, pp);
   planner.set_goal(sc.goal_q);
-  pipeline::FrontEndParams fp;
-  fp.map_from_camera = true;
-  fp.map.geometry = occ.geometry();
-  fp.map.cloud.floor_height_m = 0.12;  // floor returns within the depth noise
-  pipeline::RgbdFrontEnd front_end(perception::make_segmenter(o.backend), fp, &occ);
+  pipeline::RgbdFrontEnd front_end(perception::make_segmenter(o.backend),
+                                   pipeline::FrontEndParams::mapping(occ.geometry()), &occ);
 
   nlohmann::json cycles = nlohmann::json::array();
   int plans = 0, stops = 0, map_changes = 0;
@@ -73,15 +70,8 @@ int run(const Options& o) {
     map_changes += step.map_changed;
     planner.observe(step);
     // Body-frame velocity from the logged configurations.
-    VecX v = VecX::Zero(robot->dof());
-    if (i > 0 && t > t_prev) {
-      v = (rec.robot_q - q_prev) / (t - t_prev);
-      v[2] = gp::se2::wrap_angle(rec.robot_q[2] - q_prev[2]) / (t - t_prev);
-      const double c = std::cos(rec.robot_q[2]), s = std::sin(rec.robot_q[2]);
-      const double vx = v[0], vy = v[1];
-      v[0] = c * vx + s * vy;
-      v[1] = -s * vx + c * vy;
-    }
+    const VecX v = i > 0 && t > t_prev ? gp::se2::body_velocity(q_prev, rec.robot_q, t - t_prev)
+                                       : VecX(VecX::Zero(robot->dof()));
     q_prev = rec.robot_q;
     t_prev = t;
     const pipeline::CycleReport r = planner.cycle(t, rec.robot_q, v);

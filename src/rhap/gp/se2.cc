@@ -61,6 +61,16 @@ double wrap_angle(double theta_rad) {
   return w;
 }
 
+VecX body_velocity(const VecX& q0, const VecX& q1, double dt) {
+  VecX v = (q1 - q0) / dt;
+  v[2] = wrap_angle(q1[2] - q0[2]) / dt;
+  const double c = std::cos(q1[2]), s = std::sin(q1[2]);
+  const double vx = v[0], vy = v[1];
+  v[0] = c * vx + s * vy;
+  v[1] = -s * vx + c * vy;
+  return v;
+}
+
 Vec3 compose(const Vec3& a, const Vec3& b, Mat3* J_c_a, Mat3* J_c_b) {
   const Eigen::Matrix2d Ra = rot(a.z());
   const Vec2 Rtb = Ra * b.head<2>();

@@ -14,6 +14,10 @@ using Mat3 = Eigen::Matrix3d;
 // θ wrapped into (−π, π].
 double wrap_angle(double theta_rad);
 
+// The body-frame velocity of an SE(2)×Rⁿ configuration q = [x, y, θ, …] moving from q0 to q1
+// in dt: the base's displacement rotated into q1's frame, θ's change wrapped, the rest plain.
+VecX body_velocity(const VecX& q0, const VecX& q1, double dt);
+
 // c = a∘b; J_c_a = ∂c/∂a, J_c_b = ∂c/∂b.
 Vec3 compose(const Vec3& a, const Vec3& b, Mat3* J_c_a = nullptr, Mat3* J_c_b = nullptr);
 

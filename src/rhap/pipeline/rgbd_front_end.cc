@@ -4,6 +4,14 @@
 
 namespace rhap::pipeline {
 
+FrontEndParams FrontEndParams::mapping(const grid::GridGeometry3& geometry) {
+  FrontEndParams p;
+  p.map_from_camera = true;
+  p.map.geometry = geometry;
+  p.map.cloud.floor_height_m = 0.12;
+  return p;
+}
+
 void FrontEndParams::validate() const {
   perception.validate();
   if (map_from_camera) map.validate("FrontEndParams.map");

@@ -20,6 +20,9 @@ struct FrontEndParams {
   // frame by frame; off = the map given at construction stays as it is.
   bool map_from_camera = false;
   perception::StaticMapParams map;
+  // Mapping from the camera over a known scene of this geometry; floor returns reach ±5 cm at 4 m
+  // (2σ of the depth noise), so points below 0.12 m count as floor.
+  static FrontEndParams mapping(const grid::GridGeometry3& geometry);
   void validate() const;
 };
 

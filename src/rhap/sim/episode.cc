@@ -24,17 +24,6 @@
 namespace rhap::sim {
 namespace {
 
-// Body-frame velocity of an SE(2)×Rⁿ configuration change over dt.
-VecX body_velocity(const VecX& q0, const VecX& q1, double dt) {
-  VecX v = (q1 - q0) / dt;
-  v[2] = gp::se2::wrap_angle(q1[2] - q0[2]) / dt;
-  const double c = std::cos(q1[2]), s = std::sin(q1[2]);
-  const double vx = v[0], vy = v[1];
-  v[0] = c * vx + s * vy;
-  v[1] = -s * vx + c * vy;
-  return v;
-}
-
 // The people's unobstructed futures: a copy of the world stepped without the robot, sampled at
 // the composite's timesteps from now (present people only: nobody is known before appearing).
 distance::Predictions true_futures(const WalkerWorld& world, int steps, double dt_s,
@@ -220,12 +209,9 @@ struct RgbdSensing {
       : world(render_world_from_scene(sc.scene)) {
     check(ep.camera_hz > 0.0 && std::isfinite(ep.camera_hz), "episode params",
           "camera_hz must be > 0");
-    pipeline::FrontEndParams fp;
+    pipeline::FrontEndParams fp = pipeline::FrontEndParams::mapping(occ.geometry());
     fp.perception.detect_every = ep.detect_every;
     fp.map_from_camera = ep.map_from_camera;
-    fp.map.geometry = occ.geometry();
-    // Floor returns reach ±5 cm at 4 m (2σ of the depth noise): below 0.12 m is floor.
-    fp.map.cloud.floor_height_m = 0.12;
     front_end =
         std::make_unique<pipeline::RgbdFrontEnd>(perception::make_segmenter(ep.backend), fp, &occ);
     if (!ep.record_frames_dir.empty())
@@ -509,7 +495,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     m.path_length_m += (q_next.head<2>() - q.head<2>()).norm();
     robot_velocity = (q_next.head<2>() - q.head<2>()) / dt;
     social.move(q_next.head<2>());
-    v = body_velocity(q, q_next, dt);
+    v = gp::se2::body_velocity(q, q_next, dt);
     q = q_next;
     if (walkers) walkers->step(dt, footprint(*robot, q, ep, &centres));
   }
