@@ -61,12 +61,11 @@ TEST(Candidates, APersonHeadOnIsPassedOnASide) {
   const VecX goal = robot::hsr_q(1.5, 0.0, 0.0, robot::hsr_go_arm());
   RecedingHorizonParams params;
   params.candidates = 4;
-  RecedingHorizonPlanner rh(robot, field, params);
+  RecedingHorizonPlanner rh(robot, params);
   rh.set_goal(goal);
   MovingObstacle person;
   person.positions_m = {Vec2(0.0, 0.0)};
-  rh.set_moving_obstacles({person});
-  const CycleResult c = rh.cycle(0.0, start, VecX::Zero(8));
+  const CycleResult c = rh.cycle(0.0, start, VecX::Zero(8), CycleWorld{field, nullptr, {person}});
   ASSERT_EQ(c.action, CycleAction::kReplanned) << c.message;
   EXPECT_EQ(c.solves, 3);  // the straight line, left, right (no previous plan)
   EXPECT_GE(c.chosen_candidate, 1) << "the straight line through the person was adopted";

@@ -30,8 +30,8 @@ struct Scene {
             distance::GridDistanceField3::from_occupancy(occ)));
   }
   static Vec2 b(double t) { return Vec2(3.5 - 0.7 * t, 0.0); }
-  // The true future of both people from t over 20 steps of 0.5 s.
-  void predict(double t, RecedingHorizonPlanner* rh) {
+  // The true future of both people from t over 20 steps of 0.5 s, as the planner's world.
+  CycleWorld predict(double t) {
     distance::Predictions p;
     p.t0_s = t;
     p.people.push_back({{a}});
@@ -39,22 +39,22 @@ struct Scene {
     for (int k = 0; k < 20; ++k) pb.positions_m.push_back(b(t + 0.5 * k));
     p.people.push_back(pb);
     field->update(p);
-    std::vector<MovingObstacle> moving;
-    for (const auto& person : p.people) moving.push_back({t, 0.5, person.positions_m, 0.3});
-    rh->set_moving_obstacles(moving);
+    CycleWorld world{field, nullptr, {}};
+    for (const auto& person : p.people)
+      world.moving_obstacles.push_back({t, 0.5, person.positions_m, 0.3});
+    return world;
   }
   // Closed loop at 5 Hz for 12 s; the robot follows its trajectory exactly. Returns the minimum
   // clearance between the robot's spheres and person B.
   double run(RecedingHorizonParams params, int* evasions, int* stops) {
-    RecedingHorizonPlanner rh(robot, field, params);
+    RecedingHorizonPlanner rh(robot, params);
     rh.set_goal(goal);
     VecX q = start, v = VecX::Zero(8);
     double min_clearance = INFINITY;
     std::vector<Vec3> centres;
     *stops = 0;
     for (double t = 0.0; t < 12.0; t += 0.2) {
-      predict(t, &rh);
-      const CycleResult c = rh.cycle(t, q, v);
+      const CycleResult c = rh.cycle(t, q, v, predict(t));
       *stops += c.action == CycleAction::kStopped;
       for (double tt = t; tt < t + 0.2 - 1e-9; tt += 0.05) {
         if (rh.has_trajectory())
@@ -92,8 +92,7 @@ TEST(Evasion, APersonWalkingStraightAtARobotWithNoPathToItsGoalIsAvoided) {
 
 TEST(Evasion, TargetsAreRankedByTheirWorstClearance) {
   Scene scene;
-  RecedingHorizonPlanner rh(scene.robot, scene.field);
-  scene.predict(0.0, &rh);
+  scene.predict(0.0);
   const VecX q = robot::hsr_q(0.0, 0.0, 0.0, robot::hsr_go_arm());
   const std::vector<EvasionTarget> t =
       rank_evasion_targets(*scene.robot, *scene.field, 0.0, q, 0.136, EvasionParams{});

@@ -17,6 +17,12 @@ LazyCompositeField::LazyCompositeField(std::shared_ptr<const DistanceField3> sta
   params_.validate();
 }
 
+LazyCompositeField::LazyCompositeField(std::shared_ptr<const DistanceField3> static_field,
+                                       const CompositeParams& params, Predictions predictions)
+    : LazyCompositeField(std::move(static_field), params) {
+  update(std::move(predictions));
+}
+
 void LazyCompositeField::set_static_field(std::shared_ptr<const DistanceField3> static_field) {
   check(static_field != nullptr, "LazyCompositeField", "the static field is null");
   static_field_ = std::move(static_field);

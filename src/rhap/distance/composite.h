@@ -19,6 +19,9 @@ class LazyCompositeField final : public TimedField3 {
  public:
   LazyCompositeField(std::shared_ptr<const DistanceField3> static_field,
                      const CompositeParams& params = {});
+  // A snapshot: the static field with these predictions (validated; rhap::Error on bad input).
+  LazyCompositeField(std::shared_ptr<const DistanceField3> static_field,
+                     const CompositeParams& params, Predictions predictions);
 
   // Replaces the predictions (validated; throws rhap::Error on bad input, keeping the old ones).
   void update(Predictions predictions);

@@ -56,22 +56,23 @@ PredictivePlanner::PredictivePlanner(std::shared_ptr<const robot::RobotModel> ro
                                      std::shared_ptr<const distance::DistanceField2> floor_field,
                                      std::vector<Vec2> person_goals, PipelineParams params)
     : robot_(robot),
+      static_(std::move(static_field)),
       floor_(std::move(floor_field)),
       person_goals_(std::move(person_goals)),
       params_(std::move(params)),
-      field_(std::make_shared<distance::LazyCompositeField>(static_field, params_.composite)),
-      planner_(robot, field_, params_.planner),
+      field_(std::make_shared<const distance::LazyCompositeField>(static_, params_.composite)),
+      planner_(robot, params_.planner),
       predictor_(params_.predictor) {
   params_.validate();
-  planner_.set_static_field(static_field);
-  check(robot_ != nullptr, "PredictivePlanner", "robot is required");
+  check(floor_ != nullptr, "PredictivePlanner", "the floor field is null");
 }
 
 void PredictivePlanner::update_map(std::shared_ptr<const distance::DistanceField3> static_field,
                                    std::shared_ptr<const distance::DistanceField2> floor_field) {
-  check(floor_field != nullptr, "PredictivePlanner::update_map", "the floor field is null");
-  planner_.set_static_field(static_field);
-  field_->set_static_field(std::move(static_field));
+  const std::string where = "PredictivePlanner::update_map";
+  check(static_field != nullptr, where, "the static field is null");
+  check(floor_field != nullptr, where, "the floor field is null");
+  static_ = std::move(static_field);
   floor_ = std::move(floor_field);
 }
 
@@ -163,15 +164,17 @@ CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
   report.predictions = predict(t_s, q, &report.person_ids, &report.chosen_goals);
   report.predict_ms = sw.elapsed_ms();
   sw = Stopwatch();
-  field_->update(report.predictions);
-  std::vector<planning::MovingObstacle> moving;
+  planning::CycleWorld world;
+  field_ = std::make_shared<const distance::LazyCompositeField>(static_, params_.composite,
+                                                                report.predictions);
+  world.field = field_;
+  world.static_field = static_;
   for (const distance::PersonPrediction& p : report.predictions.people)
-    moving.push_back({report.predictions.t0_s, params_.composite.dt_s, p.positions_m,
-                      params_.composite.person.radius_m});
-  planner_.set_moving_obstacles(std::move(moving));
+    world.moving_obstacles.push_back({report.predictions.t0_s, params_.composite.dt_s,
+                                      p.positions_m, params_.composite.person.radius_m});
   report.composite_ms = sw.elapsed_ms();
   sw = Stopwatch();
-  report.plan = planner_.cycle(t_s, q, v);
+  report.plan = planner_.cycle(t_s, q, v, std::move(world));
   report.plan_ms = sw.elapsed_ms();
   report.total_ms = total.elapsed_ms();
   return report;

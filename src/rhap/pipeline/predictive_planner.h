@@ -86,8 +86,9 @@ class PredictivePlanner {
   // One cycle at t_s with the robot's configuration and velocity (planner coordinates).
   CycleReport cycle(double t_s, const VecX& q, const VecX& v);
   const planning::RecedingHorizonPlanner& planner() const { return planner_; }
-  const distance::LazyCompositeField& field() const { return *field_; }
-  std::shared_ptr<const distance::LazyCompositeField> field_ptr() const { return field_; }
+  // The composite field of the last cycle (before the first: the static field alone); each cycle
+  // composites a new one and hands it to the planner, so a field given out is never changed.
+  std::shared_ptr<const distance::LazyCompositeField> field() const { return field_; }
   const PipelineParams& params() const { return params_; }
 
  private:
@@ -95,10 +96,11 @@ class PredictivePlanner {
                                 std::vector<int>* goals) const;
 
   std::shared_ptr<const robot::RobotModel> robot_;
+  std::shared_ptr<const distance::DistanceField3> static_;
   std::shared_ptr<const distance::DistanceField2> floor_;
   std::vector<Vec2> person_goals_;
   PipelineParams params_;
-  std::shared_ptr<distance::LazyCompositeField> field_;
+  std::shared_ptr<const distance::LazyCompositeField> field_;
   planning::RecedingHorizonPlanner planner_;
   prediction::GpPredictor predictor_;
   std::map<int, prediction::TrackHistory> tracks_;

@@ -73,12 +73,9 @@ const char* to_string(CycleAction a) {
 }
 
 RecedingHorizonPlanner::RecedingHorizonPlanner(std::shared_ptr<const robot::RobotModel> robot,
-                                               std::shared_ptr<const distance::TimedField3> field,
                                                RecedingHorizonParams params)
-    : robot_(std::move(robot)),
-      field_(std::move(field)),
-      params_(std::move(params)),
-      planner_(robot_, field_, params_.planner) {
+    : robot_(std::move(robot)), params_(std::move(params)) {
+  check(robot_ != nullptr, "RecedingHorizonPlanner", "robot is required");
   params_.validate();
 }
 
@@ -141,7 +138,8 @@ double RecedingHorizonPlanner::estimate_time_s(const VecX& q) const {
 double RecedingHorizonPlanner::state_obstacle_cost(double t_s, const VecX& q) const {
   // The planner's own obstacle factor on this state: ½‖e‖², e = h / σ_obs.
   VecX e;
-  ObstacleFactor<3>(0, robot_, field_, t_s, params_.planner.obstacle).evaluate_q(q, &e, nullptr);
+  ObstacleFactor<3>(0, robot_, world_.field, t_s, params_.planner.obstacle)
+      .evaluate_q(q, &e, nullptr);
   return 0.5 * e.squaredNorm();
 }
 
@@ -158,10 +156,10 @@ bool RecedingHorizonPlanner::collision_free_from(const Trajectory& t, double t_s
   const double end = t.time(t.size() - 1);
   const double step = t.dt_s / params_.check_per_interval;
   double min_c =
-      dense_check<3>(*robot_, *field_, t, params_.check_per_interval, t_s).min_clearance_m;
+      dense_check<3>(*robot_, *world_.field, t, params_.check_per_interval, t_s).min_clearance_m;
   if (hold_until_s > std::max(end, t_s))
-    min_c = std::min(min_c, hold_clearance(*robot_, *field_, t.q(t.size() - 1), std::max(end, t_s),
-                                           hold_until_s, step));
+    min_c = std::min(min_c, hold_clearance(*robot_, *world_.field, t.q(t.size() - 1),
+                                           std::max(end, t_s), hold_until_s, step));
   if (min_clearance_m) *min_clearance_m = min_c;
   return min_c >= 0.0;
 }
@@ -245,17 +243,19 @@ void RecedingHorizonPlanner::goal_candidates(double t_s, const VecX& q, const Ve
   const VecX& vmax = robot_->limits().velocity_max;
   const double lateral_speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
   std::vector<std::pair<double, size_t>> order;
-  for (size_t j = 0; j < obstacles_.size(); ++j) {
+  for (size_t j = 0; j < world_.moving_obstacles.size(); ++j) {
     double d = INFINITY;
     for (int k = 0; k < n; ++k)
-      d = std::min(d, (cold.states[k].head<2>() - obstacles_[j].position_at(cold.time(k))).norm());
+      d = std::min(
+          d,
+          (cold.states[k].head<2>() - world_.moving_obstacles[j].position_at(cold.time(k))).norm());
     order.push_back({d, j});
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [d, j] : order) {
     (void)d;
-    const MovingObstacle& o = obstacles_[j];
+    const MovingObstacle& o = world_.moving_obstacles[j];
     for (int side : {+1, -1}) {
       std::optional<Trajectory> bent =
           passing_initialisation(cold, o, side, o.radius_m + footprint + params_.pass_margin_m,
@@ -294,7 +294,7 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int c = 0; c < n; ++c) {
     try {
-      (*results)[c] = planner_.try_plan(requests[c], &inits[c]);
+      (*results)[c] = planner_->try_plan(requests[c], &inits[c]);
     } catch (...) {
       errors[c] = std::current_exception();
     }
@@ -349,12 +349,12 @@ bool RecedingHorizonPlanner::evade(double t_s, const VecX& q, const VecX& v, Cyc
   const EvasionParams& E = params_.evasion;
   if (!E.enabled || robot_->base_type() != robot::BaseType::kPlanarSE2) return false;
   const double hold_c =
-      hold_clearance(*robot_, *field_, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s);
+      hold_clearance(*robot_, *world_.field, q, t_s, t_s + E.threat_horizon_s, E.sample_dt_s);
   if (hold_c >= E.threat_clearance_m) return false;  // standing still is safe: a stop
   const VecX& vmax = robot_->limits().velocity_max;
   const double speed = params_.speed_fraction * std::min(vmax[0], vmax[1]);
   const std::vector<EvasionTarget> targets =
-      rank_evasion_targets(*robot_, *field_, t_s, q, speed, params_.evasion);
+      rank_evasion_targets(*robot_, *world_.field, t_s, q, speed, params_.evasion);
   const MatX Qc = params_.planner.qc * MatX::Identity(q.size(), q.size());
   std::vector<PlanRequest> requests;
   std::vector<Trajectory> inits;
@@ -422,12 +422,19 @@ bool RecedingHorizonPlanner::evade(double t_s, const VecX& q, const VecX& v, Cyc
   return false;
 }
 
-CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX& v) {
+CycleResult RecedingHorizonPlanner::cycle(double t_s, const VecX& q, const VecX& v,
+                                          CycleWorld world) {
   const std::string where = "RecedingHorizonPlanner::cycle";
   check(has_goal_, where, "no goal set");
+  check(world.field != nullptr, where, "the world's field is null");
   check(std::isfinite(t_s) && q.size() == robot_->dof() && v.size() == robot_->dof() &&
             q.allFinite() && v.allFinite(),
         where, "the time and the current state must be finite and of the robot's size");
+  world_ = std::move(world);
+  static_ = world_.static_field
+                ? std::make_shared<distance::StaticTimedField<3>>(world_.static_field)
+                : nullptr;
+  planner_ = std::make_shared<const Planner<3>>(robot_, world_.field, params_.planner);
   CycleResult out;
   if (goal_reached(q)) {
     has_trajectory_ = false;

@@ -136,17 +136,28 @@ struct CycleResult {
   PlanResult last_plan;  // the last solve of this cycle (when solves > 0)
 };
 
+// What one cycle plans against, handed over by the caller each cycle (the planner keeps no field
+// of its own between cycles): the timed field every plan is checked against (walls and furniture
+// and the people's predicted positions), and optionally the part of it that never moves (an
+// escape, step 4, must keep clear of it: only people may be closer than planned) and what moves
+// in it (the predicted people the composite holds; the left/right candidates of step 3).
+struct CycleWorld {
+  std::shared_ptr<const distance::TimedField3> field;            // required
+  std::shared_ptr<const distance::DistanceField3> static_field;  // optional
+  std::vector<MovingObstacle> moving_obstacles;                  // optional
+};
+
 class RecedingHorizonPlanner {
  public:
-  RecedingHorizonPlanner(std::shared_ptr<const robot::RobotModel> robot,
-                         std::shared_ptr<const distance::TimedField3> field,
-                         RecedingHorizonParams params = {});
+  explicit RecedingHorizonPlanner(std::shared_ptr<const robot::RobotModel> robot,
+                                  RecedingHorizonParams params = {});
   // Starts a new task (forgets the current trajectory). goal_q of size dof, finite, inside the
   // joint limits (rhap::Error otherwise).
   void set_goal(const VecX& goal_q);
   // One check tick at absolute time t_s with the robot's current configuration and velocity
-  // (velocities in the planner's coordinates: body frame for an SE(2) base).
-  CycleResult cycle(double t_s, const VecX& q, const VecX& v);
+  // (velocities in the planner's coordinates: body frame for an SE(2) base) against this cycle's
+  // world (rhap::Error when world.field is null).
+  CycleResult cycle(double t_s, const VecX& q, const VecX& v, CycleWorld world);
   // What to execute: valid when has_trajectory(); after kStopped / kGoalReached, none.
   bool has_trajectory() const { return has_trajectory_; }
   const Trajectory& trajectory() const { return trajectory_; }
@@ -158,16 +169,8 @@ class RecedingHorizonPlanner {
   // through a wall finds no way around it). Empty result = no guess (straight line).
   using BasePathGuess = std::function<std::vector<Vec2>(const Vec2& from_m)>;
   void set_base_path_guess(BasePathGuess guess) { base_guess_ = std::move(guess); }
-  // Optional: what moves in the field (e.g. the predicted people the composite holds), for the
-  // left/right candidates of the next re-plans. The field stays the only thing checked against.
-  void set_moving_obstacles(std::vector<MovingObstacle> obstacles) {
-    obstacles_ = std::move(obstacles);
-  }
-  // Optional: the part of the field that never moves (walls, furniture). An escape (step 4) must
-  // keep clear of it: only people may be closer than planned.
-  void set_static_field(std::shared_ptr<const distance::DistanceField3> field) {
-    static_ = field ? std::make_shared<distance::StaticTimedField<3>>(std::move(field)) : nullptr;
-  }
+  // The world of the last cycle (empty before the first).
+  const CycleWorld& world() const { return world_; }
   bool evading() const { return evading_; }
   int evasions() const { return evasions_; }
   const RecedingHorizonParams& params() const { return params_; }
@@ -205,17 +208,16 @@ class RecedingHorizonPlanner {
   void adopt(const Trajectory& t);
 
   std::shared_ptr<const robot::RobotModel> robot_;
-  std::shared_ptr<const distance::TimedField3> field_;
   RecedingHorizonParams params_;
-  Planner<3> planner_;
+  CycleWorld world_;                                     // this cycle's
+  std::shared_ptr<const distance::TimedField3> static_;  // world_.static_field, timed
+  std::shared_ptr<const Planner<3>> planner_;            // ... and a planner on world_.field
   VecX goal_q_;
   bool has_goal_ = false;
   bool has_trajectory_ = false;
   Trajectory trajectory_;
   std::vector<double> plan_costs_;  // obstacle cost of each support state when adopted
   BasePathGuess base_guess_;
-  std::vector<MovingObstacle> obstacles_;
-  std::shared_ptr<const distance::TimedField3> static_;
   int failed_attempts_ = 0;
   int replans_ = 0, recoveries_ = 0, evasions_ = 0;
   bool evading_ = false;
