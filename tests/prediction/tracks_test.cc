@@ -53,6 +53,12 @@ TEST(Tracks, VelocityOfAStraightLineIsExact) {
   ASSERT_TRUE(e.ok());
   EXPECT_NEAR((e.velocity_mps - v).norm(), 0.0, 1e-9);
   EXPECT_EQ(e.samples_used, 13);  // t in [0.7, 1.9] (1.2 s window, 0.1 s apart)
+  // Constant velocity carries the line on, forwards and (for a query in the past) backwards.
+  const std::vector<Vec2> ahead = h.extrapolate(1.0, 0.5, 9);  // t = 1.0 … 5.0
+  ASSERT_EQ(ahead.size(), 9u);
+  for (int k = 0; k < 9; ++k)
+    EXPECT_NEAR((ahead[k] - (Vec2(3, 4) + (1.0 + 0.5 * k) * v)).norm(), 0.0, 1e-9) << k;
+  EXPECT_THROW(TrackHistory().extrapolate(0.0, 0.5, 1), Error);
 }
 
 TEST(Tracks, VelocityRobustToJitterAndDropouts) {

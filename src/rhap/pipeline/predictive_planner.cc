@@ -117,9 +117,7 @@ distance::Predictions PredictivePlanner::predict(double t_s, const VecX& q, std:
     if (params_.mode == PredictionMode::kNone) {
       p.positions_m = {last.p_m};
     } else if (params_.mode == PredictionMode::kCvm) {
-      const prediction::VelocityEstimate v = track.velocity();
-      for (int k = 0; k < cp.num_steps; ++k)
-        p.positions_m.push_back(last.p_m + v.velocity_mps * (t_s - last.t_s + k * cp.dt_s));
+      p.positions_m = track.extrapolate(t_s, cp.dt_s, cp.num_steps);
     } else {
       prediction::PredictionScene scene;
       scene.dt_s = params_.observation_dt_s;

@@ -5,7 +5,8 @@
 // the receding-horizon planner. Knows nothing of simulation: the simulator, or a robot driver,
 // feeds observations and the robot state and executes the trajectory it is handed.
 //   none: each person composited at the last observed position, held for the whole horizon;
-//   cvm:  p(t_now + k·dt) = p_last + v·(t_now − t_last + k·dt), v from the track's velocity fit;
+//   cvm:  p(t_now + k·dt) = p_last + v·(t_now − t_last + k·dt), v from the track's velocity fit
+//         (prediction::TrackHistory::extrapolate);
 //   rhap: the GP predictor (intention + GPMP2 on the 2-D floor field, the robot's current
 //         position in its robot factor, as in the paper), read at t_now + k·dt;
 //   true-future: the caller hands over each person's future (set_true_futures; a simulator's

@@ -74,6 +74,14 @@ const TrackSample& TrackHistory::latest() const {
   return samples_.back();
 }
 
+std::vector<Vec2> TrackHistory::extrapolate(double t0_s, double dt_s, int count) const {
+  const TrackSample& last = latest();
+  const Vec2 v = velocity().velocity_mps;
+  std::vector<Vec2> out;
+  for (int k = 0; k < count; ++k) out.push_back(last.p_m + v * (t0_s - last.t_s + k * dt_s));
+  return out;
+}
+
 VelocityEstimate TrackHistory::velocity() const {
   VelocityEstimate est;
   if (samples_.empty()) return est;

@@ -89,6 +89,10 @@ class TrackHistory {
 
   // Velocity at the latest sample (see the file comment).
   VelocityEstimate velocity() const;
+  // Constant velocity from the latest sample at t0_s + k·dt_s, k = 0 … count − 1:
+  // p_k = p_last + v·(t0_s − t_last + k·dt_s), v = velocity() (the live pipeline's "cvm";
+  // baselines.h holds the benchmark's fixed-step CVMs). rhap::Error when empty.
+  std::vector<Vec2> extrapolate(double t0_s, double dt_s, int count) const;
 
   // `count` positions dt_s apart ending at t_end_s (count >= 1, dt_s > 0, else rhap::Error).
   ResampledTrack resample(double t_end_s, double dt_s, int count) const;
