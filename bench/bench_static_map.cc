@@ -59,10 +59,10 @@ void BM_StaticMapFrame(benchmark::State& state, bool incremental) {
   for (auto _ : state) {
     const auto r = map.integrate(fr.frames[k]);
     k = (k + 1) % fr.frames.size();
-    ray += r.cloud_ms + r.raycast_ms;
-    filter += r.filter_ms;
-    sdf += r.sdf_ms;
-    floor += r.floor_ms;
+    ray += r.timings.ms("cloud") + r.timings.ms("raycast");
+    filter += r.timings.ms("filter");
+    sdf += r.timings.ms("sdf");
+    floor += r.timings.ms("floor");
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["rays_ms"] = ray / n;

@@ -142,8 +142,8 @@ int run_plan(const PlanOptions& o) {
                         {"iterations", res.solve.iterations},
                         {"initial_cost", res.solve.initial_cost},
                         {"final_cost", res.solve.final_cost},
-                        {"solve_ms", res.solve_ms},
-                        {"total_ms", res.total_ms},
+                        {"solve_ms", res.timings.ms("solve")},
+                        {"total_ms", res.timings.total_ms()},
                         {"min_clearance_m", res.check.min_clearance_m},
                         {"max_velocity_ratio", res.check.max_velocity_ratio},
                         {"states", r.num_states},
@@ -163,8 +163,8 @@ int run_plan(const PlanOptions& o) {
               << "  states " << r.num_states << " over " << r.total_time_s << " s, preset "
               << o.preset << "\n  LM " << graph::to_string(res.solve.status) << " after "
               << res.solve.iterations << " iterations, cost " << res.solve.initial_cost << " -> "
-              << res.solve.final_cost << ", solve " << res.solve_ms << " ms (total " << res.total_ms
-              << " ms)\n"
+              << res.solve.final_cost << ", solve " << res.timings.ms("solve") << " ms (total "
+              << res.timings.total_ms() << " ms)\n"
               << "  min clearance " << res.check.min_clearance_m << " m, max |velocity|/limit "
               << res.check.max_velocity_ratio << " (" << res.check.checked_states
               << " densely checked states)\n";

@@ -83,12 +83,12 @@ std::pair<MapBenchRow, MapBenchRow> map_bench_rows(
     row.scenario = scenario;
     row.method = method;
     row.frames = static_cast<int>(rs.size());
-    row.median.cloud_ms = med([](const R& r) { return r.cloud_ms; });
-    row.median.raycast_ms = med([](const R& r) { return r.raycast_ms; });
-    row.median.filter_ms = med([](const R& r) { return r.filter_ms; });
-    row.median.sdf_ms = med([](const R& r) { return r.sdf_ms; });
-    row.median.floor_ms = med([](const R& r) { return r.floor_ms; });
-    row.median.total_ms = med([](const R& r) { return r.total_ms; });
+    row.median.cloud_ms = med([](const R& r) { return r.timings.ms("cloud"); });
+    row.median.raycast_ms = med([](const R& r) { return r.timings.ms("raycast"); });
+    row.median.filter_ms = med([](const R& r) { return r.timings.ms("filter"); });
+    row.median.sdf_ms = med([](const R& r) { return r.timings.ms("sdf"); });
+    row.median.floor_ms = med([](const R& r) { return r.timings.ms("floor"); });
+    row.median.total_ms = med([](const R& r) { return r.timings.total_ms(); });
     row.rays = med([](const R& r) { return r.rays; });
     row.raw_flips = med([](const R& r) { return r.raw_flips; });
     row.sdf_window_fraction = med([&](const R& r) { return r.sdf_window_voxels / map_voxels; });
@@ -97,7 +97,8 @@ std::pair<MapBenchRow, MapBenchRow> map_bench_rows(
   // Maintained part: per-frame sums of the three stages, then the median.
   const auto maintained = [](const std::vector<R>& rs) {
     std::vector<double> v;
-    for (const R& r : rs) v.push_back(r.filter_ms + r.sdf_ms + r.floor_ms);
+    for (const R& r : rs)
+      v.push_back(r.timings.ms("filter") + r.timings.ms("sdf") + r.timings.ms("floor"));
     return v.empty() ? 0.0 : median(v);
   };
   MapBenchRow inc = row_of(incremental, "incremental"), all = row_of(full, "full");

@@ -156,15 +156,15 @@ PerceiveBenchReport run_perceive_bench(const PerceiveBenchOptions& o) {
     for (int k = 0; k < total; ++k) {
       const perception::PerceptionStep step = pp.process(frames[k], true);
       if (!measured(k)) continue;
-      seg_ms.push_back(step.segment_ms);
-      loc_ms.push_back(step.localize_ms);
-      rem_ms.push_back(step.remove_ms);
-      trk_ms.push_back(step.track_ms);
+      seg_ms.push_back(step.timings.ms("segment"));
+      loc_ms.push_back(step.timings.ms("localize"));
+      rem_ms.push_back(step.timings.ms("remove"));
+      trk_ms.push_back(step.timings.ms("track"));
       people.push_back(static_cast<double>(step.detections.size()));
       if (dnn) {
-        det_ms.push_back(dnn->last_timings().detector_ms);
-        selfie_ms.push_back(dnn->last_timings().selfie_ms);
-        mask_ms.push_back(dnn->last_timings().mask_ms);
+        det_ms.push_back(dnn->last_timings().ms("detector"));
+        selfie_ms.push_back(dnn->last_timings().ms("selfie"));
+        mask_ms.push_back(dnn->last_timings().ms("mask"));
       }
     }
     row.segment = stage_of(seg_ms);
@@ -254,15 +254,16 @@ PerceiveBenchReport run_perceive_bench(const PerceiveBenchOptions& o) {
       Stopwatch sw;
       const perception::PerceptionStep step = run.perception->process(frames[k], true);
       double m_ms = 0.0;
-      if (step.static_depth) m_ms = run.map->integrate(frames[k], *step.static_depth).total_ms;
+      if (step.static_depth)
+        m_ms = run.map->integrate(frames[k], *step.static_depth).timings.total_ms();
       const double ms = sw.elapsed_ms();
       if (!measured(k)) continue;
       run.frame_ms.push_back(ms);
-      run.trk_ms.push_back(step.track_ms);
+      run.trk_ms.push_back(step.timings.ms("track"));
       if (step.segmented) {
-        run.seg_ms.push_back(step.segment_ms);
-        run.loc_ms.push_back(step.localize_ms);
-        run.rem_ms.push_back(step.remove_ms);
+        run.seg_ms.push_back(step.timings.ms("segment"));
+        run.loc_ms.push_back(step.timings.ms("localize"));
+        run.rem_ms.push_back(step.timings.ms("remove"));
         run.map_ms.push_back(m_ms);
       }
     }

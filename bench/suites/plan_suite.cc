@@ -32,8 +32,8 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   const Timing tr = time_it(
       [&] {
         res = planner.plan(request);
-        solve_ms.push_back(res.build_ms + res.solve_ms);
-        check_ms.push_back(res.check_ms);
+        solve_ms.push_back(res.timings.ms("build") + res.timings.ms("solve"));
+        check_ms.push_back(res.timings.ms("check"));
       },
       5, o.budget_ms);
   row.rhap_ms = tr.median_ms;

@@ -82,7 +82,7 @@ int run(const Options& o) {
                       {"predicted_people", r.predictions.people.size()},
                       {"action", planning::to_string(r.plan.action)},
                       {"message", r.plan.message},
-                      {"cycle_ms", r.total_ms}});
+                      {"cycle_ms", r.timings.total_ms()}});
     if (!o.json)
       std::printf("t %6.2f s  tracks %zu  %-14s %s\n", t, step.observations.size(),
                   planning::to_string(r.plan.action), r.plan.message.c_str());

@@ -18,6 +18,34 @@ TEST(Core, QuantileInterpolatesOrderStatistics) {
   EXPECT_TRUE(std::isnan(median({})));
 }
 
+TEST(Core, TimingsKeepStageOrderAndAccumulate) {
+  Timings t;
+  EXPECT_EQ(t.total_ms(), 0.0);
+  EXPECT_EQ(t.brief(), "total 0 ms");
+  t.add("solve", 2.0);
+  t.add("check", 0.5);
+  t.add("solve", 1.0);  // a stage that runs twice accumulates, keeping its place
+  ASSERT_EQ(t.stages().size(), 2u);
+  EXPECT_EQ(t.stages()[0].first, "solve");
+  EXPECT_DOUBLE_EQ(t.ms("solve"), 3.0);
+  EXPECT_EQ(t.ms("build"), 0.0);  // never ran
+  EXPECT_FALSE(t.has("build"));
+  EXPECT_DOUBLE_EQ(t.total_ms(), 3.5);  // no total set: the sum
+  t.set_total_ms(4.0);                  // measured around the whole work
+  EXPECT_DOUBLE_EQ(t.total_ms(), 4.0);
+  EXPECT_EQ(t.brief(), "solve 3 ms, check 0.5 ms; total 4 ms");
+  Timings outer;
+  outer.add_all(t, "plan.");
+  EXPECT_DOUBLE_EQ(outer.ms("plan.check"), 0.5);
+  EXPECT_DOUBLE_EQ(outer.total_ms(), 3.5);  // stages only, not the inner total
+  {
+    StageTimer timer(&outer, "scoped");
+    EXPECT_GE(timer.stop(), 0.0);
+    EXPECT_EQ(timer.stop(), 0.0);  // once
+  }
+  EXPECT_TRUE(outer.has("scoped"));
+}
+
 TEST(Core, RngRepeatsForASeed) {
   Rng a(42), b(42), c(43);
   const double x = a.uniform();

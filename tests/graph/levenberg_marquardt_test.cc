@@ -59,7 +59,7 @@ TEST(LevenbergMarquardt, ReachesTheCeresOptimum) {
       expect_same_optimum(v, r.final_cost, ref.values, ref.final_cost,
                           np.name + (diag ? " (diagonal damping)" : ""));
       EXPECT_GT(r.iterations, 0);
-      EXPECT_GE(r.timings.total_ms, r.timings.linearize_ms);
+      EXPECT_GE(r.timings.total_ms(), r.timings.ms("linearize"));
     }
   }
 }

@@ -430,15 +430,15 @@ TEST(DnnSegmenterModels, FindsThePersonInTheDarknetPhoto) {
     for (int u = core.u0; u < core.u0 + core.width; ++u) core_hits += p.mask.at(u, v) != 0;
   EXPECT_GT(core_hits, 0.6 * core.area());
   EXPECT_LT(total, 0.9 * p.box.area());  // the selfie mask trims the background in the box
-  const DnnTimings& t = seg.last_timings();
-  EXPECT_GT(t.detector_ms, 0.0);
-  EXPECT_GT(t.selfie_ms, 0.0);
-  EXPECT_GE(t.total_ms, t.detector_ms + t.selfie_ms);
+  const Timings& t = seg.last_timings();
+  EXPECT_GT(t.ms("detector"), 0.0);
+  EXPECT_GT(t.ms("selfie"), 0.0);
+  EXPECT_GE(t.total_ms(), t.ms("detector") + t.ms("selfie"));
   // The same masks from the boxes alone (a caller carrying boxes between detector runs).
   const auto again = seg.segment_boxes(frame_from(rgb, 3.0f), boxes);
   ASSERT_EQ(again.size(), 1u);
   EXPECT_EQ(again[0].mask.data, p.mask.data);
-  EXPECT_EQ(seg.last_timings().detector_ms, 0.0);
+  EXPECT_EQ(seg.last_timings().ms("detector"), 0.0);
   ScoredBox nan_box = boxes[0];
   nan_box.x1 = std::numeric_limits<double>::quiet_NaN();
   EXPECT_ERROR_HAS(seg.segment_boxes(frame_from(rgb, 3.0f), {nan_box}), "non-finite");

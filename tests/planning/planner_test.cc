@@ -57,7 +57,7 @@ TEST(Planner, HsrTableReachIsCollisionFreeWithinVelocityLimits) {
     EXPECT_TRUE(res.check.collision_free);
     std::cout << name << ": " << res.message << ", iterations " << res.solve.iterations
               << ", max velocity ratio " << res.check.max_velocity_ratio << ", solve "
-              << res.solve_ms << " ms\n";
+              << res.timings.ms("solve") << " ms\n";
     if (std::string(name) == "rhap") {
       // Along the whole continuous trajectory (the dense check's interpolated states); with twice
       // the states within 1 % (1.007, docs/planning.md).

@@ -47,7 +47,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
   const auto finish = [&](SolveStatus status, std::string message) {
     res.status = status;
     res.message = std::move(message);
-    res.timings.total_ms = total.elapsed_ms();
+    res.timings.set_total_ms(total.elapsed_ms());
     return res;
   };
 
@@ -68,7 +68,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
   int bad = -1;
   double cost = graph.evaluate_trial(*values, &ws.ne, &bad);
   graph.accept_trial(&ws.ne);
-  res.timings.linearize_ms += sw.elapsed_ms();
+  res.timings.add("linearize", sw.elapsed_ms());
   res.initial_cost = res.final_cost = cost;
   if (bad >= 0) {
     return finish(SolveStatus::kNumericalFailure,
@@ -84,7 +84,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
     res.iterations = it;
     sw.restart();
     bad = graph.linearize_stored(*values, &ws.ne);
-    res.timings.linearize_ms += sw.elapsed_ms();
+    res.timings.add("linearize", sw.elapsed_ms());
     if (bad >= 0) {
       return finish(SolveStatus::kNumericalFailure,
                     "residual or Jacobian of " + graph.describe(bad) +
@@ -97,7 +97,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
       sw.restart();
       const bool solved =
           ws.linear.solve(ws.ne, lambda, c.diagonal_damping, c.min_diagonal, &ws.delta);
-      res.timings.solve_ms += sw.elapsed_ms();
+      res.timings.add("solve", sw.elapsed_ms());
       if (!solved && c.gauss_newton) {
         return finish(
             SolveStatus::kNumericalFailure,
@@ -111,7 +111,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
           ws.trial.at(k) = values->at(k) + ws.delta.segment(ws.ne.var_offset(k), ws.ne.var_dim(k));
         }
         const double new_cost = graph.evaluate_trial(ws.trial, &ws.ne, &bad);
-        res.timings.linearize_ms += sw.elapsed_ms();
+        res.timings.add("linearize", sw.elapsed_ms());
         if (bad >= 0) {
           return finish(SolveStatus::kNumericalFailure,
                         "residual of " + graph.describe(bad) +
@@ -215,7 +215,7 @@ std::string SolveResult::brief() const {
   std::string s = std::string(to_string(status)) + " after " + std::to_string(iterations) +
                   " iterations (" + std::to_string(log.size()) + " accepted steps): cost " +
                   num(initial_cost) + " -> " + num(final_cost) + ", " + to_string(linear_solver) +
-                  ", " + num(timings.total_ms) + " ms";
+                  ", " + num(timings.total_ms()) + " ms";
   return s;
 }
 

@@ -6,6 +6,7 @@
 // factor). Both always leave the best iterate seen in *values, never a worse one.
 #include <string>
 
+#include "rhap/core/timer.h"
 #include "rhap/graph/factor_graph.h"
 #include "rhap/graph/linear_solver.h"
 #include "rhap/graph/values.h"
@@ -91,11 +92,9 @@ struct SolveResult {
   double initial_cost = 0.0;
   double final_cost = 0.0;                                   // cost of the returned (best) values
   LinearSolverType linear_solver = LinearSolverType::kAuto;  // the method used
-  struct Timings {
-    double linearize_ms = 0.0;  // evaluating factors: linearisations and trial costs
-    double solve_ms = 0.0;      // forming and factorising the damped system, substitution
-    double total_ms = 0.0;
-  } timings;
+  // "linearize": evaluating factors (linearisations and trial costs); "solve": forming and
+  // factorising the damped system, substitution.
+  Timings timings;
 
   // One entry per accepted step: its iteration, the cost after it, the λ it was taken with (0 for
   // Gauss–Newton) and how many trial steps were rejected (λ raised) before it.

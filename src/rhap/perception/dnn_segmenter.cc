@@ -286,8 +286,11 @@ std::vector<PersonMask> DnnSegmenter::segment(const RgbdFrame& frame) {
   std::vector<ScoredBox> boxes = detect_people(frame.rgb, params_.score_threshold);
   const double detector_ms = total.elapsed_ms();
   std::vector<PersonMask> people = segment_boxes(frame, std::move(boxes));
-  timings_.detector_ms = detector_ms;
-  timings_.total_ms = total.elapsed_ms();
+  Timings t;
+  t.add("detector", detector_ms);
+  t.add_all(timings_);
+  t.set_total_ms(total.elapsed_ms());
+  timings_ = std::move(t);
   return people;
 }
 
@@ -318,7 +321,7 @@ std::vector<PersonMask> DnnSegmenter::segment_boxes(const RgbdFrame& frame,
     MaskImage selfie(frame.rgb.width, frame.rgb.height, 0);
     const auto t = static_cast<float>(params_.mask_threshold);
     for (size_t i = 0; i < prob.size(); ++i) selfie.data[i] = prob[i] >= t ? 255 : 0;
-    timings_.selfie_ms = watch.elapsed_ms();
+    timings_.add("selfie", watch.elapsed_ms());
 
     watch.restart();
     for (const ScoredBox& b : boxes) {
@@ -344,9 +347,9 @@ std::vector<PersonMask> DnnSegmenter::segment_boxes(const RgbdFrame& frame,
       p.box = box;
       people.push_back(std::move(p));
     }
-    timings_.mask_ms = watch.elapsed_ms();
+    timings_.add("mask", watch.elapsed_ms());
   }
-  timings_.total_ms = total.elapsed_ms();
+  timings_.set_total_ms(total.elapsed_ms());
   return people;
 }
 

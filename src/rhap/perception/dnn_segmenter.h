@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rhap/core/timer.h"
 #include "rhap/perception/depth_gate.h"
 #include "rhap/perception/segmenter.h"
 
@@ -55,14 +56,6 @@ struct DnnSegmenterParams {
   void validate(const std::string& where = "dnn segmenter") const;
 };
 
-// Per-stage wall-clock times of the last segment() call, in milliseconds.
-struct DnnTimings {
-  double detector_ms = 0;  // CenterNet: pre-processing, forward pass, decoding and NMS
-  double selfie_ms = 0;    // selfie segmentation: pre-processing, forward pass, up-sampling
-  double mask_ms = 0;      // per-person masks: box ∩ selfie ∩ depth gate
-  double total_ms = 0;
-};
-
 class DnnSegmenter : public Segmenter {
  public:
   // Loads both models; throws rhap::Error naming the file when one is missing ("run `make
@@ -85,14 +78,17 @@ class DnnSegmenter : public Segmenter {
   // The selfie probability per frame pixel, in [0, 1] (width × height, row-major).
   std::vector<float> person_probability(const RgbImage& rgb);
 
-  const DnnTimings& last_timings() const { return timings_; }
+  // Wall-clock stages of the last segment() call: "detector" (CenterNet: pre-processing, forward
+  // pass, decoding, NMS), "selfie" (selfie segmentation and up-sampling), "mask" (box ∩ selfie ∩
+  // depth gate); segment_boxes() has no detector stage.
+  const Timings& last_timings() const { return timings_; }
   const DnnSegmenterParams& params() const { return params_; }
 
  private:
   struct Nets;
   DnnSegmenterParams params_;
   std::unique_ptr<Nets> nets_;
-  DnnTimings timings_;
+  Timings timings_;
 };
 
 std::unique_ptr<Segmenter> make_dnn_segmenter(const SegmenterOptions& options);

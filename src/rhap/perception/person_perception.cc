@@ -35,16 +35,16 @@ PerceptionStep PersonPerception::process(const RgbdFrame& frame, bool want_stati
   if (step.segmented) {
     Stopwatch timer;
     step.masks = segmenter_->segment(frame);
-    step.segment_ms = timer.elapsed_ms();
+    step.timings.add("segment", timer.elapsed_ms());
     timer.restart();
     step.detections = localize_people(frame, step.masks, params_.localizer, &step.report);
-    step.localize_ms = timer.elapsed_ms();
+    step.timings.add("localize", timer.elapsed_ms());
     for (const PersonDetection& d : step.detections)
       floor_positions.push_back(d.position_m.head<2>());
     if (want_static_depth) {
       timer.restart();
       step.static_depth = remove_people(frame, step.masks, params_.localizer);
-      step.remove_ms = timer.elapsed_ms();
+      step.timings.add("remove", timer.elapsed_ms());
     }
   }
   Stopwatch timer;
@@ -64,7 +64,7 @@ PerceptionStep PersonPerception::process(const RgbdFrame& frame, bool want_stati
   for (const PersonTrack& tr : tracker_.confirmed(t))
     if (last_segmented_s_ - tr.last_seen_s <= params_.report_unseen_s + 1e-9)
       step.tracks.push_back(tr);
-  step.track_ms = timer.elapsed_ms();
+  step.timings.add("track", timer.elapsed_ms());
   return step;
 }
 

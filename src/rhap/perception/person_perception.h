@@ -7,6 +7,7 @@
 // map (people could not be removed from it).
 #include <memory>
 
+#include "rhap/core/timer.h"
 #include "rhap/perception/person_localizer.h"
 #include "rhap/perception/person_tracker.h"
 
@@ -34,7 +35,7 @@ struct PerceptionStep {
   LocalizationReport report;
   std::vector<PersonTrack> tracks;         // confirmed and reported (see params), at the frame time
   std::optional<DepthImage> static_depth;  // people removed (segmented frames only)
-  double segment_ms = 0.0, localize_ms = 0.0, remove_ms = 0.0, track_ms = 0.0;
+  Timings timings;  // "segment", "localize", "remove" (segmented frames), "track"
 };
 
 class PersonPerception {

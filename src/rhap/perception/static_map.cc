@@ -135,9 +135,9 @@ StaticMapUpdateReport StaticMap::recompute_all() {
   for (int64_t i = 0; i < raw_.count(); ++i) raw_[i] = log_odds_[i] > threshold_log_odds_ ? 1 : 0;
   Stopwatch sw;
   filter_full();
-  rep.filter_ms = sw.elapsed_ms();
+  rep.timings.add("filter", sw.elapsed_ms());
   fields_full(&rep);
-  rep.total_ms = total.elapsed_ms();
+  rep.timings.set_total_ms(total.elapsed_ms());
   return rep;
 }
 
@@ -160,8 +160,11 @@ StaticMapUpdateReport StaticMap::integrate(const RgbdFrame& frame,
   const double cloud_ms = sw.elapsed_ms();
   StaticMapUpdateReport rep = integrate_cloud(cloud_);
   rep.cloud = cloud_.report;
-  rep.cloud_ms = cloud_ms;
-  rep.total_ms += cloud_ms;
+  Timings t;  // the cloud stage first, in the order the stages ran
+  t.add("cloud", cloud_ms);
+  t.add_all(rep.timings);
+  t.set_total_ms(rep.timings.total_ms() + cloud_ms);
+  rep.timings = std::move(t);
   return rep;
 }
 
@@ -172,9 +175,9 @@ StaticMapUpdateReport StaticMap::integrate_cloud(const DepthCloud& cloud) {
   Stopwatch sw;
   cast_rays(cloud, &rep);
   update_log_odds(&rep);
-  rep.raycast_ms = sw.elapsed_ms();
+  rep.timings.add("raycast", sw.elapsed_ms());
   rep = finish_update(rep);
-  rep.total_ms = total.elapsed_ms();
+  rep.timings.set_total_ms(total.elapsed_ms());
   return rep;
 }
 
@@ -199,9 +202,9 @@ StaticMapUpdateReport StaticMap::apply_observations(std::span<const int64_t> hit
     }
   }
   update_log_odds(&rep);
-  rep.raycast_ms = sw.elapsed_ms();
+  rep.timings.add("raycast", sw.elapsed_ms());
   rep = finish_update(rep);
-  rep.total_ms = total.elapsed_ms();
+  rep.timings.set_total_ms(total.elapsed_ms());
   return rep;
 }
 
@@ -413,12 +416,12 @@ StaticMapUpdateReport StaticMap::finish_update(StaticMapUpdateReport rep) {
   Stopwatch sw;
   if (params_.incremental) {
     filter_incremental();
-    rep.filter_ms = sw.elapsed_ms();
+    rep.timings.add("filter", sw.elapsed_ms());
     rep.filtered_flips = static_cast<int64_t>(filtered_changed_.size());
     fields_incremental(&rep);
   } else {
     filter_full();
-    rep.filter_ms = sw.elapsed_ms();
+    rep.timings.add("filter", sw.elapsed_ms());
     fields_full(&rep);
   }
   return rep;
@@ -521,7 +524,7 @@ void StaticMap::fields_full(StaticMapUpdateReport* rep) {
   rep->sdf_full = true;
   rep->sdf_windows = 1;
   rep->sdf_window_voxels = rep->sdf_written_voxels = sdf_.count();
-  rep->sdf_ms = sw.elapsed_ms();
+  rep->timings.add("sdf", sw.elapsed_ms());
   sw.restart();
   floor_occ_ = grid::collapse_height_band(filtered_, params_.floor_band);
   if (floor_sdf_.empty()) floor_sdf_ = grid::Grid<float, 2>(floor_occ_.geometry(), 0.0f);
@@ -529,7 +532,7 @@ void StaticMap::fields_full(StaticMapUpdateReport* rep) {
   rep->floor_full = true;
   rep->floor_windows = 1;
   rep->floor_window_cells = floor_sdf_.count();
-  rep->floor_ms = sw.elapsed_ms();
+  rep->timings.add("floor", sw.elapsed_ms());
 }
 
 void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
@@ -543,7 +546,7 @@ void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
   rep->sdf_windows = s3.windows;
   rep->sdf_window_voxels = s3.window_voxels;
   rep->sdf_written_voxels = s3.written;
-  rep->sdf_ms = sw.elapsed_ms();
+  rep->timings.add("sdf", sw.elapsed_ms());
   sw.restart();
   // Columns of changed voxels inside the band: re-collapse them.
   floor_changed_.clear();
@@ -568,7 +571,7 @@ void StaticMap::fields_incremental(StaticMapUpdateReport* rep) {
   rep->floor_full = s2.full;
   rep->floor_windows = s2.windows;
   rep->floor_window_cells = s2.window_voxels;
-  rep->floor_ms = sw.elapsed_ms();
+  rep->timings.add("floor", sw.elapsed_ms());
 }
 
 distance::GridDistanceField3 StaticMap::sdf_field(distance::Outside outside) const {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "rhap/core/timer.h"
 #include "rhap/distance/grid_field.h"
 #include "rhap/grid/collapse.h"
 #include "rhap/grid/grid.h"
@@ -76,7 +77,7 @@ struct StaticMapParams {
   void validate(const std::string& where = "static map params") const;
 };
 
-// What one update did. Times are wall-clock milliseconds of each stage.
+// What one update did, and the wall-clock milliseconds of each stage.
 struct StaticMapUpdateReport {
   DepthCloudReport cloud;          // where the pixels went (integrate() only)
   int64_t rays = 0;                // rays traversed (after discretisation)
@@ -94,12 +95,9 @@ struct StaticMapUpdateReport {
   bool floor_full = false;
   int64_t floor_windows = 0;
   int64_t floor_window_cells = 0;
-  double cloud_ms = 0.0;    // depth image → rays
-  double raycast_ms = 0.0;  // traversal and log-odds update
-  double filter_ms = 0.0;   // component filter
-  double sdf_ms = 0.0;      // 3-D SDF
-  double floor_ms = 0.0;    // collapse and 2-D EDT
-  double total_ms = 0.0;
+  // "cloud" (depth image → rays; integrate() only), "raycast" (traversal and log-odds update),
+  // "filter" (component filter), "sdf" (3-D SDF), "floor" (collapse and 2-D EDT).
+  Timings timings;
 };
 
 // Closed-loop use: StaticMap map(params); map.seed(known_occupancy); then per RGB-D frame

@@ -158,10 +158,10 @@ CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
       ++it;
     }
   }
-  Stopwatch sw;
+  StageTimer predict_timer(&report.timings, "predict");
   report.predictions = predict(t_s, q, &report.person_ids, &report.chosen_goals);
-  report.predict_ms = sw.elapsed_ms();
-  sw = Stopwatch();
+  predict_timer.stop();
+  StageTimer composite_timer(&report.timings, "composite");
   planning::CycleWorld world;
   field_ = std::make_shared<const distance::LazyCompositeField>(static_, params_.composite,
                                                                 report.predictions);
@@ -170,11 +170,11 @@ CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
   for (const distance::PersonPrediction& p : report.predictions.people)
     world.moving_obstacles.push_back({report.predictions.t0_s, params_.composite.dt_s,
                                       p.positions_m, params_.composite.person.radius_m});
-  report.composite_ms = sw.elapsed_ms();
-  sw = Stopwatch();
+  composite_timer.stop();
+  StageTimer plan_timer(&report.timings, "plan");
   report.plan = planner_.cycle(t_s, q, v, std::move(world));
-  report.plan_ms = sw.elapsed_ms();
-  report.total_ms = total.elapsed_ms();
+  plan_timer.stop();
+  report.timings.set_total_ms(total.elapsed_ms());
   return report;
 }
 

@@ -57,7 +57,7 @@ struct CycleReport {
   distance::Predictions predictions;  // what the fields were composited from
   std::vector<int> person_ids;        // id of each predictions.people[j]
   std::vector<int> chosen_goals;      // rhap: MAP goal index per person (−1 none)
-  double predict_ms = 0.0, composite_ms = 0.0, plan_ms = 0.0, total_ms = 0.0;
+  Timings timings;                    // stages "predict", "composite", "plan"
 };
 
 class PredictivePlanner {

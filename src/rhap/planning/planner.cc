@@ -196,13 +196,13 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
         "the initial trajectory has " + std::to_string(init.size()) + " states, the request " +
             std::to_string(r.num_states));
   graph::Values values(init.states);
-  result.build_ms = sw.elapsed_ms();
+  result.timings.add("build", sw.elapsed_ms());
   sw.restart();
   // One workspace per thread, kept across plans: re-planning a problem of the same shape (the
   // receding horizon, the benchmarks) reuses its Jacobian and normal-equation buffers.
   thread_local graph::SolverWorkspace workspace;
   result.solve = graph::solve_lm(g, &values, params_.lm, &workspace);
-  result.solve_ms = sw.elapsed_ms();
+  result.timings.add("solve", sw.elapsed_ms());
   result.trajectory = init;
   result.trajectory.t0_s = r.t0_s;
   result.trajectory.dt_s = r.total_time_s / (r.num_states - 1);
@@ -210,7 +210,7 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
   result.trajectory.states = values.vars();
   sw.restart();
   result.check = check_trajectory(result.trajectory, params_.collision_check_inter);
-  result.check_ms = sw.elapsed_ms();
+  result.timings.add("check", sw.elapsed_ms());
   // Are the start or the goal themselves in collision?
   VecX h, start_d, goal_d;
   sphere_hinges<D>(*robot_, *field_, r.t0_s, 0.0, r.start_q, &h, nullptr, &start_d);
@@ -248,7 +248,7 @@ PlanResult Planner<D>::plan(const PlanRequest& r, const Trajectory* initial) con
     msg << "collision-free, min clearance " << result.check.min_clearance_m << " m";
   }
   result.message = msg.str();
-  result.total_ms = total.elapsed_ms();
+  result.timings.set_total_ms(total.elapsed_ms());
   return result;
 }
 
@@ -270,7 +270,7 @@ std::string PlanResult::brief() const {
   os << to_string(status) << " (solver " << graph::to_string(solve.status) << " after "
      << solve.iterations << " iterations, cost " << solve.initial_cost << " -> " << solve.final_cost
      << "), min clearance " << check.min_clearance_m << " m, max velocity/limit "
-     << check.max_velocity_ratio << ", " << total_ms << " ms";
+     << check.max_velocity_ratio << ", " << timings.total_ms() << " ms";
   return os.str();
 }
 

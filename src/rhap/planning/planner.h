@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "rhap/core/timer.h"
 #include "rhap/distance/field.h"
 #include "rhap/graph/factor_graph.h"
 #include "rhap/graph/levenberg_marquardt.h"
@@ -95,7 +96,7 @@ struct PlanResult {
   Trajectory trajectory;
   graph::SolveResult solve;
   TrajectoryCheck check;
-  double build_ms = 0.0, solve_ms = 0.0, check_ms = 0.0, total_ms = 0.0;
+  Timings timings;  // stages "build", "solve", "check"
   bool collision_free() const { return status == PlanStatus::kCollisionFree; }
   // Clear of everything the field knows, whatever the velocities (kCollisionFree or
   // kOverVelocityLimit): what the receding horizon adopts, its executor tracking the trajectory

@@ -276,7 +276,7 @@ int RecedingHorizonPlanner::states_for(double total_time_s) const {
 }
 
 double RecedingHorizonPlanner::charge_ms(const PlanResult& r) const {
-  if (params_.budget_clock == BudgetClock::kWall) return r.total_ms;
+  if (params_.budget_clock == BudgetClock::kWall) return r.timings.total_ms();
   return r.solve.iterations * r.trajectory.size() * params_.model_ms_per_state_iteration;
 }
 
@@ -301,7 +301,7 @@ int RecedingHorizonPlanner::solve_candidates(const std::vector<PlanRequest>& req
   }
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  out->plan_ms += sw.elapsed_ms();
+  out->timings.add("solve", sw.elapsed_ms());
   out->solves += n;
   int best = -1;
   double charged = 0.0;

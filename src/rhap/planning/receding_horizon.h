@@ -127,7 +127,7 @@ struct CycleResult {
   CycleAction action = CycleAction::kStopped;
   std::string message;
   double e_now = 0.0, e_plan = 0.0;  // the keep test's costs (when a trajectory existed)
-  double plan_ms = 0.0;              // wall-clock time spent in this cycle's solves
+  Timings timings;                   // "solve": wall-clock time spent in this cycle's solves
   double charged_ms = 0.0;           // ... as counted against the budget (BudgetClock)
   int solves = 0;
   int chosen_candidate = -1;  // index of the adopted goal-plan candidate (−1: none)

@@ -232,7 +232,7 @@ struct RgbdSensing {
     if (log) log->add(frame, q);
     const pipeline::FrontEndStep step = front_end->process(frame);
     if (step.map_update) {
-      map_ms.push_back(step.map_update->total_ms);
+      map_ms.push_back(step.map_update->timings.total_ms());
       ++m.map_frames;
     }
     if (step.map_changed) {
@@ -249,7 +249,8 @@ struct RgbdSensing {
     pipe.observe(step);
     ++m.camera_frames;
     const perception::PerceptionStep& ps = step.perception;
-    perception_ms.push_back(ps.segment_ms + ps.localize_ms + ps.track_ms);
+    perception_ms.push_back(ps.timings.ms("segment") + ps.timings.ms("localize") +
+                            ps.timings.ms("track"));
     // How often a locatable person was reported (a track within 0.5 m).
     const std::set<int> locatable = locatable_people(frame, 300);
     for (size_t b = 0; b < bodies.size(); ++b) {
@@ -344,8 +345,8 @@ struct CycleLog {
     evading = r.plan.evading;
     if (r.plan.chosen_candidate >= 0) last_candidate = r.plan.chosen_candidate;
     ++m.cycles;
-    cycle_ms.push_back(r.total_ms);
-    if (r.plan.solves > 0) plan_ms.push_back(r.total_ms);
+    cycle_ms.push_back(r.timings.total_ms());
+    if (r.plan.solves > 0) plan_ms.push_back(r.timings.total_ms());
     m.budget_misses += r.plan.budget_missed;
     last_action = planning::to_string(r.plan.action);
     last_message = r.plan.message;

@@ -70,11 +70,11 @@ PerceptionEvalResult evaluate_perception(const PerceptionSequence& seq,
         det.push_back({-1, d.position_m.head<2>()});
       mot_detections.add_frame(gt, det);
       ++r.segmented_frames;
-      segment_ms.push_back(step.segment_ms);
-      localize_ms.push_back(step.localize_ms);
-      remove_ms.push_back(step.remove_ms);
+      segment_ms.push_back(step.timings.ms("segment"));
+      localize_ms.push_back(step.timings.ms("localize"));
+      remove_ms.push_back(step.timings.ms("remove"));
     }
-    track_ms.push_back(step.track_ms);
+    track_ms.push_back(step.timings.ms("track"));
     r.truth.push_back({t, people});
     if (params.progress) params.progress(k + 1, frames);
   }
