@@ -17,6 +17,91 @@
 
 namespace rhap::perception {
 
+namespace {
+
+// Amanatides & Woo: the voxels the segment qo → qe (shifted index coordinates: voxel i covers
+// [i, i + 1) on each axis) passes through inside the map, in order, each handed to miss(l) (l the
+// linear index) — up to but not including qe's voxel when end_inside. False when the segment
+// misses the map. Scalar state (no array indexed by the axis, so it stays in registers); ties
+// between axes go to the later axis, as in the textbook loop.
+template <class Miss>
+bool traverse_ray(const Vec3& qo, const Vec3& qe, bool end_inside, const Vec3i& size, Miss&& miss) {
+  const int64_t nx = size.x(), ny = size.y(), nz = size.z();
+  const Vec3 n = size.cast<double>();
+  const Vec3 d = qe - qo;
+  // Clip the segment qo + t·d, t in [0, 1], to the box [0, n).
+  double t0 = 0.0, t1 = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (qo[a] < 0.0 || qo[a] >= n[a]) return false;
+      continue;
+    }
+    double ta = -qo[a] / d[a], tb = (n[a] - qo[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 > t1) return false;
+  int64_t idx[3], step[3];
+  double t_max[3], t_delta[3];
+  int64_t guard = 3;
+  for (int a = 0; a < 3; ++a) {
+    const double qs = qo[a] + t0 * d[a];
+    idx[a] = std::clamp<int64_t>(static_cast<int64_t>(std::floor(qs)), 0, size[a] - 1);
+    const double qf = qo[a] + t1 * d[a];
+    const int64_t last = std::clamp<int64_t>(static_cast<int64_t>(std::floor(qf)), 0, size[a] - 1);
+    guard += std::abs(last - idx[a]);
+    if (d[a] > 0.0) {
+      step[a] = 1;
+      t_max[a] = (static_cast<double>(idx[a] + 1) - qo[a]) / d[a];
+      t_delta[a] = 1.0 / d[a];
+    } else if (d[a] < 0.0) {
+      step[a] = -1;
+      t_max[a] = (static_cast<double>(idx[a]) - qo[a]) / d[a];
+      t_delta[a] = -1.0 / d[a];
+    } else {
+      step[a] = 0;
+      t_max[a] = std::numeric_limits<double>::infinity();
+      t_delta[a] = std::numeric_limits<double>::infinity();
+    }
+  }
+  const int64_t end[3] = {static_cast<int64_t>(std::floor(qe.x())),
+                          static_cast<int64_t>(std::floor(qe.y())),
+                          static_cast<int64_t>(std::floor(qe.z()))};
+  const int64_t end_l = end_inside ? end[0] + nx * (end[1] + ny * end[2]) : -1;
+  int64_t l = idx[0] + nx * (idx[1] + ny * idx[2]);
+  int64_t ix = idx[0], iy = idx[1], iz = idx[2];
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const int64_t sx = step[0], sy = step[1], sz = step[2];
+  const int64_t lx = sx, ly = sy * nx, lz = sz * nx * ny;
+  for (int64_t k = 0; k <= guard; ++k) {
+    if (l == end_l) break;
+    miss(l);
+    if (tx < ty && tx < tz) {
+      if (tx > t1) break;
+      ix += sx;
+      if (static_cast<uint64_t>(ix) >= static_cast<uint64_t>(nx)) break;
+      l += lx;
+      tx += t_delta[0];
+    } else if (!(tx < ty) && ty < tz) {
+      if (ty > t1) break;
+      iy += sy;
+      if (static_cast<uint64_t>(iy) >= static_cast<uint64_t>(ny)) break;
+      l += ly;
+      ty += t_delta[1];
+    } else {
+      if (tz > t1) break;
+      iz += sz;
+      if (static_cast<uint64_t>(iz) >= static_cast<uint64_t>(nz)) break;
+      l += lz;
+      tz += t_delta[2];
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 grid::GridGeometry3 default_static_map_geometry() {
   const double s = 0.05;
   const Vec3i n(256, 256, 32);
@@ -212,7 +297,6 @@ void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
   const grid::GridGeometry3& g = params_.geometry;
   const double s = g.voxel_size_m.x();
   const Vec3 corner = g.min_corner_m();
-  const Vec3 n = g.size.cast<double>();
   const int64_t nx = g.size.x(), ny = g.size.y(), nz = g.size.z();
   const Vec3 qo = (cloud.origin_m - corner) / s;  // shifted index: voxel i covers [i, i + 1)
   const int64_t n_obs = static_cast<int64_t>(cloud.obstacle_m.size());
@@ -292,88 +376,10 @@ void StaticMap::cast_rays(const DepthCloud& cloud, StaticMapUpdateReport* rep) {
     const int64_t n_rays = static_cast<int64_t>(all_ends_.size());
 #pragma omp for schedule(dynamic, 256)
     for (int64_t r = 0; r < n_rays; ++r) {
-      {
-        const RayEnd& re = all_ends_[static_cast<size_t>(r)];
-        ++cast;
-        const Vec3& qe = re.q;
-        const Vec3 d = qe - qo;
-        // Clip the segment qo + t·d, t in [0, 1], to the box [0, n).
-        double t0 = 0.0, t1 = 1.0;
-        bool miss_map = false;
-        for (int a = 0; a < 3; ++a) {
-          if (std::abs(d[a]) < 1e-12) {
-            if (qo[a] < 0.0 || qo[a] >= n[a]) miss_map = true;
-            continue;
-          }
-          double ta = -qo[a] / d[a], tb = (n[a] - qo[a]) / d[a];
-          if (ta > tb) std::swap(ta, tb);
-          t0 = std::max(t0, ta);
-          t1 = std::min(t1, tb);
-        }
-        if (miss_map || t0 > t1) {
-          ++outside;
-          continue;
-        }
-        int64_t end[3] = {static_cast<int64_t>(std::floor(qe.x())),
-                          static_cast<int64_t>(std::floor(qe.y())),
-                          static_cast<int64_t>(std::floor(qe.z()))};
-        const bool end_inside = re.end_inside;
-        int64_t idx[3], step[3];
-        double t_max[3], t_delta[3];
-        int64_t guard = 3;
-        for (int a = 0; a < 3; ++a) {
-          const double qs = qo[a] + t0 * d[a];
-          idx[a] = std::clamp<int64_t>(static_cast<int64_t>(std::floor(qs)), 0, g.size[a] - 1);
-          const double qf = qo[a] + t1 * d[a];
-          const int64_t last =
-              std::clamp<int64_t>(static_cast<int64_t>(std::floor(qf)), 0, g.size[a] - 1);
-          guard += std::abs(last - idx[a]);
-          if (d[a] > 0.0) {
-            step[a] = 1;
-            t_max[a] = (static_cast<double>(idx[a] + 1) - qo[a]) / d[a];
-            t_delta[a] = 1.0 / d[a];
-          } else if (d[a] < 0.0) {
-            step[a] = -1;
-            t_max[a] = (static_cast<double>(idx[a]) - qo[a]) / d[a];
-            t_delta[a] = -1.0 / d[a];
-          } else {
-            step[a] = 0;
-            t_max[a] = std::numeric_limits<double>::infinity();
-            t_delta[a] = std::numeric_limits<double>::infinity();
-          }
-        }
-        // Scalar state (no array indexed by the axis: it stays in registers); the linear index
-        // moves with the voxel. Same comparisons as the textbook loop (ties go to the later axis).
-        const int64_t end_l = end_inside ? end[0] + nx * (end[1] + ny * end[2]) : -1;
-        int64_t l = idx[0] + nx * (idx[1] + ny * idx[2]);
-        int64_t ix = idx[0], iy = idx[1], iz = idx[2];
-        double tx = t_max[0], ty = t_max[1], tz = t_max[2];
-        const int64_t sx = step[0], sy = step[1], sz = step[2];
-        const int64_t lx = sx, ly = sy * nx, lz = sz * nx * ny;
-        for (int64_t k = 0; k <= guard; ++k) {
-          if (l == end_l) break;
-          mark(l, kMiss);
-          if (tx < ty && tx < tz) {
-            if (tx > t1) break;
-            ix += sx;
-            if (static_cast<uint64_t>(ix) >= static_cast<uint64_t>(nx)) break;
-            l += lx;
-            tx += t_delta[0];
-          } else if (!(tx < ty) && ty < tz) {
-            if (ty > t1) break;
-            iy += sy;
-            if (static_cast<uint64_t>(iy) >= static_cast<uint64_t>(ny)) break;
-            l += ly;
-            ty += t_delta[1];
-          } else {
-            if (tz > t1) break;
-            iz += sz;
-            if (static_cast<uint64_t>(iz) >= static_cast<uint64_t>(nz)) break;
-            l += lz;
-            tz += t_delta[2];
-          }
-        }
-      }
+      const RayEnd& re = all_ends_[static_cast<size_t>(r)];
+      ++cast;
+      if (!traverse_ray(qo, re.q, re.end_inside, g.size, [&](int64_t l) { mark(l, kMiss); }))
+        ++outside;
     }
   }
   rep->rays += cast;
