@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "rhap/core/error.h"
@@ -36,6 +38,35 @@ struct Config {
   double min_diagonal = 1e-6;
   LinearSolverType linear_solver = LinearSolverType::kAuto;
 };
+
+// ws->trial = values ⊕ ws->delta, evaluated (residuals and Jacobians kept for accept_trial);
+// its cost, *bad the first non-finite factor (or −1).
+double evaluate_step(const FactorGraph& graph, const Values& values, SolverWorkspace* ws,
+                     int* bad) {
+  for (int k = 0; k < values.size(); ++k)
+    ws->trial.at(k) = values.at(k) + ws->delta.segment(ws->ne.var_offset(k), ws->ne.var_dim(k));
+  return graph.evaluate_trial(ws->trial, &ws->ne, bad);
+}
+
+// After an accepted step that lowered the cost from `before` to `after`: why the solve has
+// converged (relative decrease, absolute cost, absolute decrease), or nothing.
+std::optional<std::string> converged_after(double before, double after, const Config& c) {
+  const double decrease = before - after;
+  const double relative = decrease / before;
+  if (relative < c.relative_error_tol)
+    return "converged: relative decrease " + num(relative) + " < relative_error_tol";
+  if (after == 0.0 || after < c.absolute_error_tol)
+    return "converged: cost " + num(after) + " < absolute_error_tol";
+  if (decrease < c.absolute_decrease_tol)
+    return "converged: decrease " + num(decrease) + " < absolute_decrease_tol";
+  return std::nullopt;
+}
+
+// The linear model's predicted decrease is below what the tolerances (or rounding) can measure.
+bool promised_nothing(double predicted, double cost, const Config& c) {
+  return predicted <= std::max(c.relative_error_tol, kRoundingRelativeDecrease) * cost ||
+         predicted < c.absolute_decrease_tol;
+}
 
 SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
                      SolverWorkspace* external) {
@@ -107,10 +138,7 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
         const double predicted =
             0.5 * (-ws.ne.gradient().dot(ws.delta) + lambda * ws.linear.delta_D_delta());
         sw.restart();
-        for (int k = 0; k < values->size(); ++k) {
-          ws.trial.at(k) = values->at(k) + ws.delta.segment(ws.ne.var_offset(k), ws.ne.var_dim(k));
-        }
-        const double new_cost = graph.evaluate_trial(ws.trial, &ws.ne, &bad);
+        const double new_cost = evaluate_step(graph, *values, &ws, &bad);
         res.timings.add("linearize", sw.elapsed_ms());
         if (bad >= 0) {
           return finish(SolveStatus::kNumericalFailure,
@@ -119,31 +147,17 @@ SolveResult optimize(const FactorGraph& graph, Values* values, const Config& c,
                             " (values kept at the best iterate)");
         }
         if (new_cost < cost) {
-          const double decrease = cost - new_cost;
-          const double relative = decrease / cost;
           res.log.push_back({it, new_cost, lambda, rejected});
           std::swap(*values, ws.trial);
           graph.accept_trial(&ws.ne);
+          const std::optional<std::string> done = converged_after(cost, new_cost, c);
           cost = res.final_cost = new_cost;
           if (!c.gauss_newton) lambda = std::max(lambda / c.lambda_factor, c.lambda_min);
-          if (relative < c.relative_error_tol) {
-            return finish(SolveStatus::kConverged, "converged: relative decrease " + num(relative) +
-                                                       " < relative_error_tol");
-          }
-          if (cost == 0.0 || cost < c.absolute_error_tol) {
-            return finish(SolveStatus::kConverged,
-                          "converged: cost " + num(cost) + " < absolute_error_tol");
-          }
-          if (decrease < c.absolute_decrease_tol) {
-            return finish(SolveStatus::kConverged,
-                          "converged: decrease " + num(decrease) + " < absolute_decrease_tol");
-          }
+          if (done) return finish(SolveStatus::kConverged, *done);
           break;
         }
         // No decrease. If even the linear model promised nothing measurable, this is a minimum.
-        if (first_try &&
-            (predicted <= std::max(c.relative_error_tol, kRoundingRelativeDecrease) * cost ||
-             predicted < c.absolute_decrease_tol)) {
+        if (first_try && promised_nothing(predicted, cost, c)) {
           return finish(SolveStatus::kConverged,
                         "converged: no step lowers the cost (predicted decrease " + num(predicted) +
                             " at cost " + num(cost) + ")");
