@@ -364,6 +364,44 @@ struct CycleLog {
     }
     if (!plan_ms.empty()) m.plan_median_ms = median(plan_ms);
   }
+  // A replay frame shows what the last cycle did.
+  void annotate(Frame* f) const {
+    f->evading = evading;
+    f->candidate = last_candidate;
+    f->action = last_action;
+    f->message = last_message;
+  }
+};
+
+// Perceived positions without a camera: each present person's true position perception_latency_s
+// old, dropped with probability perception_dropout, with isotropic Gaussian noise of std
+// perception_noise_m (the run's RNG, so a seed gives one sequence).
+class PositionSensing {
+ public:
+  PositionSensing(const EpisodeParams& ep, std::mt19937_64& rng) : ep_(ep), rng_(rng) {}
+  // The true (id, position) of the people present at t.
+  void add(double t, std::vector<std::pair<int, Vec2>> seen) {
+    history_.push_back({t, std::move(seen)});
+    while (history_.size() > 1 && history_[1].first <= t - ep_.perception_latency_s + 1e-9)
+      history_.pop_front();
+  }
+  // What perception reports at t (nothing until the latency has passed).
+  std::vector<pipeline::PersonObservation> observe(double t) {
+    std::vector<pipeline::PersonObservation> obs;
+    if (history_.front().first > t - ep_.perception_latency_s + 1e-9) return obs;
+    const auto& [ts, seen] = history_.front();
+    for (const auto& [id, p] : seen)
+      if (unit_(rng_) >= ep_.perception_dropout)
+        obs.push_back({id, ts, p + ep_.perception_noise_m * Vec2(gauss_(rng_), gauss_(rng_))});
+    return obs;
+  }
+
+ private:
+  const EpisodeParams& ep_;
+  std::mt19937_64& rng_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history_;
 };
 
 }  // namespace
@@ -383,8 +421,6 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   result.method = pipeline::to_string(mode);
   result.seed = seed;
   std::mt19937_64 rng(seed * 7919 + 17);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
 
   // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor.
   const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
@@ -417,8 +453,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   VecX q = sc.start_q, v = VecX::Zero(8);
   const double check_period = 1.0 / (sc.whole_body ? ep.whole_body_check_hz : ep.base_check_hz);
   double next_check = 0.0, next_record = 0.0;
-  // True (id, position) of the present people per step, for the perception latency.
-  std::deque<std::pair<double, std::vector<std::pair<int, Vec2>>>> history;
+  PositionSensing positions(ep, rng);
   const double walker_radius_m = WalkerParams{}.radius_m;  // the bodies, for the metrics
   std::vector<int> future_ids;
   bool in_contact = false;
@@ -441,20 +476,13 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
           seen_now.push_back({w.id, w.position_m});
         }
     }
-    history.push_back({t, seen_now});
-    while (history.size() > 1 && history[1].first <= t - ep.perception_latency_s + 1e-9)
-      history.pop_front();
-    std::vector<pipeline::PersonObservation> obs;
+    positions.add(t, std::move(seen_now));
     if (rgbd) {
       if (t >= camera->next_frame_s - 1e-9)
         camera->frame(t, q, walkers.get(), ep, seed, occ, *static_field, pipe, m);
-    } else if (walkers && history.front().first <= t - ep.perception_latency_s + 1e-9) {
-      const auto& [ts, seen] = history.front();
-      for (const auto& [id, p] : seen)
-        if (unit(rng) >= ep.perception_dropout)
-          obs.push_back({id, ts, p + ep.perception_noise_m * Vec2(gauss(rng), gauss(rng))});
+    } else if (walkers) {
+      pipe.observe(positions.observe(t));
     }
-    pipe.observe(obs);
 
     // The pipeline at the check rate.
     if (t >= next_check - 1e-9 && !m.goal_reached) {
@@ -482,10 +510,7 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
       Frame f = replay_frame(t, q, *robot, centres, people, last, pp.composite.dt_s, sc,
                              pipe.planner(), walkers.get());
       f.collision = contact;
-      f.evading = log.evading;
-      f.candidate = log.last_candidate;
-      f.action = log.last_action;
-      f.message = log.last_message;
+      log.annotate(&f);
       result.frames.push_back(std::move(f));
     }
     if (m.goal_reached) break;
