@@ -1,7 +1,7 @@
 // rhap config defaults [SECTION]
 // Every tunable parameter with its default and documentation, as the YAML that `--config FILE`
-// reads (rhap plan: planner; rhap predict eval: predictor; rhap sim: receding_horizon and
-// predictor). A file lists only what it changes.
+// reads (rhap plan: planner; rhap predict eval: predictor; rhap sim: receding_horizon, predictor,
+// composite, tracks, walkers, perception, static_map). A file lists only what it changes.
 #include <iostream>
 
 #include "commands.h"
@@ -12,7 +12,8 @@
 namespace rhap::cli {
 
 std::vector<std::string> config_section_names() {
-  return {"planner", "receding_horizon", "predictor"};
+  return {"planner", "receding_horizon", "predictor",  "composite",
+          "tracks",  "walkers",          "perception", "static_map"};
 }
 
 std::string config_section_yaml(const std::string& name) {
@@ -29,8 +30,28 @@ std::string config_section_yaml(const std::string& name) {
     return io::params_to_yaml("receding_horizon", to_tree(planning::RecedingHorizonParams{}),
                               "planning::RecedingHorizonParams (rhap sim: applied last over the "
                               "closed loop's settings, its planner included)");
-  throw Error("rhap config defaults: unknown section '" + name +
-              "'; use planner, receding_horizon or predictor");
+  if (name == "composite")
+    return io::params_to_yaml("composite", to_tree(distance::CompositeParams{}),
+                              "distance::CompositeParams (rhap sim: the predicted fields; applied "
+                              "last, over --person-radius and --radius-growth)");
+  if (name == "tracks")
+    return io::params_to_yaml("tracks", to_tree(prediction::TrackParams{}),
+                              "prediction::TrackParams (rhap sim: the pipeline's person tracks)");
+  if (name == "walkers")
+    return io::params_to_yaml("walkers", to_tree(sim::WalkerParams{}),
+                              "sim::WalkerParams (rhap sim: the simulated people; applied last, "
+                              "over --people and --yield-distance)");
+  if (name == "perception")
+    return io::params_to_yaml("perception", to_tree(perception::PersonPerceptionParams{}),
+                              "perception::PersonPerceptionParams (rhap sim --sensing rgbd; "
+                              "applied last, over --detect-every)");
+  if (name == "static_map")
+    return io::params_to_yaml("static_map", to_tree(perception::StaticMapParams{}),
+                              "perception::StaticMapParams but its geometry, which is the "
+                              "scene's (rhap sim --sensing rgbd)");
+  std::string names;
+  for (const std::string& n : config_section_names()) names += (names.empty() ? "" : ", ") + n;
+  throw Error("rhap config defaults: unknown section '" + name + "'; use one of " + names);
 }
 
 Command add_config(CLI::App& root) {
@@ -39,7 +60,8 @@ Command add_config(CLI::App& root) {
   CLI::App* defaults = app->add_subcommand(
       "defaults", "Print every parameter with its default and documentation as YAML");
   defaults->add_option("section", *section,
-                       "planner, receding_horizon or predictor (default: all)");
+                       "planner, receding_horizon, predictor, composite, tracks, walkers, "
+                       "perception or static_map (default: all)");
   app->require_subcommand(1);
   return {app, [section] {
             std::vector<std::string> names = config_section_names();

@@ -135,13 +135,16 @@ int run_sim(const SimOptions& o) {
   e.camera_hz = o.camera_hz;
   if (!o.config.empty()) {
     const auto sections = io::read_params_yaml(o.config, config_section_names());
-    e.receding_horizon_config = io::params_section(sections, "receding_horizon");
-    e.predictor_config = io::params_section(sections, "predictor");
-    // Fail before any run, naming the file.
-    pipeline::PipelineParams trial = pipeline::PipelineParams::hsr_among_people();
-    from_tree(e.receding_horizon_config, &trial.planner, o.config + ": receding_horizon");
-    from_tree(e.predictor_config, &trial.predictor, o.config + ": predictor");
-    trial.validate();
+    sim::EpisodeConfig& c = e.config;
+    c.source = o.config;
+    c.receding_horizon = io::params_section(sections, "receding_horizon");
+    c.predictor = io::params_section(sections, "predictor");
+    c.composite = io::params_section(sections, "composite");
+    c.tracks = io::params_section(sections, "tracks");
+    c.walkers = io::params_section(sections, "walkers");
+    c.perception = io::params_section(sections, "perception");
+    c.static_map = io::params_section(sections, "static_map");
+    c.check();  // fail before any run, naming the file
   }
   ep.progress = [](const sim::EpisodeResult& r, sim::Sensing sensing, int done, int total) {
     std::cerr << "\rrhap sim: " << done << " / " << total << " runs (" << r.scenario << ", "

@@ -4,10 +4,15 @@
 #include <vector>
 
 #include "rhap/core/params.h"
+#include "rhap/distance/predicted_people.h"
 #include "rhap/io/params_yaml.h"
+#include "rhap/perception/person_perception.h"
+#include "rhap/perception/static_map.h"
 #include "rhap/planning/planner.h"
 #include "rhap/planning/receding_horizon.h"
 #include "rhap/prediction/gp_predictor.h"
+#include "rhap/prediction/tracks.h"
+#include "rhap/sim/walkers.h"
 
 namespace rhap::cli {
 

@@ -43,4 +43,20 @@ expect 2 "rh_typo.yaml: receding_horizon.evasion: unknown key 'enable'" -- \
 printf 'receding_horizon:\n  budget_clock: sundial\n' >"$dir/clock.yaml"
 expect 2 "budget clock 'sundial' is unknown" -- \
   "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/clock.yaml"
+printf 'walkers:\n  radius_m: -0.3\n' >"$dir/walkers.yaml"
+expect 2 "walkers.yaml: walkers" -- \
+  "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/walkers.yaml"
+printf 'static_map:\n  geometry: {}\n' >"$dir/geometry.yaml"
+expect 2 "static_map: unknown key 'geometry'" -- \
+  "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/geometry.yaml"
+printf 'perception:\n  tracker: {confirm_hits: 0}\n' >"$dir/perception.yaml"
+expect 2 "perception.yaml: perception" -- \
+  "$rhap" sim --scenario half_wall --method rhap --seeds 1 --config "$dir/perception.yaml"
+# A section that changes the run: slower walkers (preferred speed 0.5 m/s) reach their goals later.
+"$rhap" sim --scenario change_of_places --method none --seeds 1 --json >"$dir/fast.json" 2>/dev/null
+printf 'walkers:\n  speed_min_mps: 0.5\n  speed_max_mps: 0.5\n' >"$dir/slow.yaml"
+"$rhap" sim --scenario change_of_places --method none --seeds 1 --config "$dir/slow.yaml" \
+  --json >"$dir/slow.json" 2>/dev/null
+check '[ -s "$dir/slow.json" ] && ! cmp -s "$dir/fast.json" "$dir/slow.json"' \
+  "a walkers section changes the simulated people"
 exit $fail

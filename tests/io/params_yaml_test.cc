@@ -8,9 +8,14 @@
 #include <fstream>
 
 #include "rhap/core/error.h"
+#include "rhap/distance/predicted_people.h"
+#include "rhap/perception/person_perception.h"
+#include "rhap/perception/static_map.h"
 #include "rhap/planning/planner.h"
 #include "rhap/planning/receding_horizon.h"
 #include "rhap/prediction/gp_predictor.h"
+#include "rhap/prediction/tracks.h"
+#include "rhap/sim/walkers.h"
 
 namespace rhap::io {
 namespace {
@@ -68,6 +73,37 @@ TEST(ParamsYaml, TheRecedingHorizonWithItsListsAndChoicesRoundTrips) {
   EXPECT_EQ(back.planner.lm.linear_solver, graph::LinearSolverType::kSparse);
 }
 
+// Written, read back and written again, every section gives the same text; and a value with more
+// than six significant digits, a float and infinity come back exactly.
+template <class P>
+P round_trip(const P& p, const std::string& name) {
+  const std::string path = write_file("rt_" + name, params_to_yaml(name, to_tree(p)));
+  P back{};
+  from_tree(params_section(read_params_yaml(path, {name}), name), &back, path);
+  expect_same(to_tree(back), to_tree(p), name);
+  return back;
+}
+
+TEST(ParamsYaml, EverySectionRoundTripsExactly) {
+  round_trip(distance::CompositeParams{}, "composite");
+  round_trip(perception::PersonPerceptionParams{}, "perception");
+  round_trip(sim::WalkerParams{}, "walkers");
+  prediction::TrackParams tracks;
+  tracks.velocity_time_constant_s = INFINITY;  // documented: unweighted
+  tracks.max_gap_s = 1.0 / 3.0;
+  const prediction::TrackParams t = round_trip(tracks, "tracks");
+  EXPECT_EQ(t.velocity_time_constant_s, INFINITY);
+  EXPECT_EQ(t.max_gap_s, 1.0 / 3.0);  // all 17 digits
+  perception::StaticMapParams map;
+  map.hit_log_odds = 0.8473f;
+  map.min_component_voxels = int64_t{1} << 40;
+  const perception::StaticMapParams m = round_trip(map, "static_map");
+  EXPECT_EQ(m.hit_log_odds, 0.8473f);
+  EXPECT_EQ(m.min_component_voxels, int64_t{1} << 40);
+  prediction::GpPredictorParams gp;
+  EXPECT_EQ(round_trip(gp, "predictor").max_goal_bearing_rad, gp.max_goal_bearing_rad);
+}
+
 TEST(ParamsYaml, AFileChangesOnlyWhatItLists) {
   const std::string path = write_file("partial",
                                       "planner:\n  qc: 0.5\n  lm: {max_iterations: 7, "
@@ -104,7 +140,7 @@ TEST(ParamsYaml, RefusesWhatItDoesNotKnowNamingTheKey) {
   expect_refused("key", "planner:\n  qcc: 1\n", "planner: unknown key 'qcc'; allowed: qc,");
   expect_refused("nested", "planner:\n  lm: {max_iteration: 3}\n",
                  "planner.lm: unknown key 'max_iteration'");
-  expect_refused("number", "planner:\n  qc: fast\n", "planner.qc: 'fast' is not a finite number");
+  expect_refused("number", "planner:\n  qc: fast\n", "planner.qc: 'fast' is not a number");
   expect_refused("int", "planner:\n  check_inter: 2.5\n", "check_inter: '2.5' is not an integer");
   expect_refused("bool", "predictor:\n  blend: yes please\n", "blend: 'yes please' is not true");
   expect_refused("enum", "planner:\n  lm: {linear_solver: qr}\n", "linear solver 'qr' is unknown");

@@ -1,15 +1,24 @@
 #include "rhap/core/params.h"
 
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace rhap {
 
 double parse_param_number(const std::string& text, const std::string& where) {
+  // Infinity is a setting some fields document ("inf: unweighted", "∞ turns it off"); each
+  // params struct's validate() says where it is allowed. NaN never is.
+  if (text == "inf" || text == "+inf" || text == ".inf" || text == "+.inf")
+    return std::numeric_limits<double>::infinity();
+  if (text == "-inf" || text == "-.inf") return -std::numeric_limits<double>::infinity();
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   check(!text.empty() && end && *end == '\0' && std::isfinite(v), where,
-        "'" + text + "' is not a finite number");
+        "'" + text + "' is not a number (a finite one, or inf / -inf)");
   return v;
 }
 
@@ -19,6 +28,22 @@ int parse_param_int(const std::string& text, const std::string& where) {
   check(!text.empty() && end && *end == '\0' && v >= -2147483647L && v <= 2147483647L, where,
         "'" + text + "' is not an integer");
   return static_cast<int>(v);
+}
+
+int64_t parse_param_int64(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  check(!text.empty() && end && *end == '\0' && errno != ERANGE, where,
+        "'" + text + "' is not an integer");
+  return static_cast<int64_t>(v);
+}
+
+float parse_param_float(const std::string& text, const std::string& where) {
+  const double v = parse_param_number(text, where);
+  check(!std::isfinite(v) || std::abs(v) <= std::numeric_limits<float>::max(), where,
+        "'" + text + "' is outside the range of a float");
+  return static_cast<float>(v);
 }
 
 bool parse_param_bool(const std::string& text, const std::string& where) {
@@ -44,9 +69,25 @@ std::vector<double> parse_param_list(const std::string& text, const std::string&
   return out;
 }
 
+namespace {
+
+template <class T>
+std::string shortest(T v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string format_param_number(double v) { return shortest(v); }
+std::string format_param_number(float v) { return shortest(v); }
+
 std::string format_param_list(const std::vector<double>& v) {
   std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_param_number(v[i]);
   return s + "]";
 }
 

@@ -8,6 +8,7 @@
 // with each field's comment, `rhap config defaults`), and reading a tree onto a struct
 // (from_tree) with every unknown key refused, naming where it was and what is allowed.
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,15 +35,28 @@ struct ParamTree {
 // Text ↔ value for the scalar kinds params use. Throws rhap::Error(where: key = 'text' …).
 double parse_param_number(const std::string& text, const std::string& where);
 int parse_param_int(const std::string& text, const std::string& where);
+int64_t parse_param_int64(const std::string& text, const std::string& where);
+float parse_param_float(const std::string& text, const std::string& where);
 bool parse_param_bool(const std::string& text, const std::string& where);
 std::vector<double> parse_param_list(const std::string& text, const std::string& where);
 std::string format_param_list(const std::vector<double>& v);
+// The shortest text that reads back as exactly v ("0.85", "1.5707963267948966", "inf").
+std::string format_param_number(double v);
+std::string format_param_number(float v);
 
 // Collects a struct's fields into a tree.
 class ParamWriter {
  public:
-  void field(const char* key, double& v, const char* doc = "") { add(key, format_number(v), doc); }
+  void field(const char* key, double& v, const char* doc = "") {
+    add(key, format_param_number(v), doc);
+  }
+  void field(const char* key, float& v, const char* doc = "") {
+    add(key, format_param_number(v), doc);
+  }
   void field(const char* key, int& v, const char* doc = "") { add(key, std::to_string(v), doc); }
+  void field(const char* key, int64_t& v, const char* doc = "") {
+    add(key, std::to_string(v), doc);
+  }
   void field(const char* key, bool& v, const char* doc = "") {
     add(key, v ? "true" : "false", doc);
   }
@@ -77,8 +91,14 @@ class ParamReader {
   void field(const char* key, double& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_number(e->value, at(key));
   }
+  void field(const char* key, float& v, const char* = "") {
+    if (const auto* e = scalar(key)) v = parse_param_float(e->value, at(key));
+  }
   void field(const char* key, int& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_int(e->value, at(key));
+  }
+  void field(const char* key, int64_t& v, const char* = "") {
+    if (const auto* e = scalar(key)) v = parse_param_int64(e->value, at(key));
   }
   void field(const char* key, bool& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_bool(e->value, at(key));

@@ -15,6 +15,12 @@ struct PersonModel {
   double radius_m = 0.3;  // cylinder radius of a person
   double height_m = 2.0;  // cylinder height, from base_z_m up
   double base_z_m = 0.0;  // floor height under the person
+  template <class V>
+  void visit(V& v) {
+    v.field("radius_m", radius_m, "cylinder radius of a person");
+    v.field("height_m", height_m, "cylinder height, from base_z_m up");
+    v.field("base_z_m", base_z_m, "floor height under the person");
+  }
 };
 
 struct CompositeParams {
@@ -25,6 +31,16 @@ struct CompositeParams {
   // Materialised fields only: the min with a person's cylinder is taken within this distance of
   // it; the field is exact wherever it is <= truncation_m (choose >= ε + largest sphere radius).
   double truncation_m = 1.0;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("num_steps", num_steps, "predicted timesteps covered (paper: 20)");
+    v.field("dt_s", dt_s, "spacing of the predicted timesteps (paper: 0.5 s)");
+    v.field("radius_growth_mps", radius_growth_mps,
+            "growth of the person radius per second of prediction time");
+    v.group("person", person, "the cylinder composited at each predicted position");
+    v.field("truncation_m", truncation_m, "materialised fields: exact where <= this");
+  }
 
   // Throws rhap::Error naming the bad field.
   void validate() const;

@@ -8,6 +8,11 @@ namespace rhap::grid {
 struct HeightBand {
   double z_min_m = 0.1;  // lowest voxel-centre height that counts (above the floor)
   double z_max_m = 2.0;  // highest voxel-centre height that counts (a person's height)
+  template <class V>
+  void visit(V& v) {
+    v.field("z_min_m", z_min_m, "lowest voxel-centre height that counts");
+    v.field("z_max_m", z_max_m, "highest voxel-centre height that counts");
+  }
 };
 
 // Throws rhap::Error when the band is inverted, non-finite or contains no voxel centre.

@@ -23,6 +23,14 @@ struct DepthCloudParams {
   int stride_px = 1;             // use every stride-th pixel in u and v (1 = every pixel)
   double floor_height_m = 0.05;  // points below this map z are floor: they clear, never occupy
 
+  template <class V>
+  void visit(V& v) {
+    v.field("min_range_m", min_range_m, "returns nearer than this are dropped");
+    v.field("max_range_m", max_range_m, "returns beyond clear free space up to this only");
+    v.field("stride_px", stride_px, "every stride-th pixel in u and v");
+    v.field("floor_height_m", floor_height_m, "points below this z are floor: clear only");
+  }
+
   static DepthCloudParams original_release();  // 0.8–15 m, floor 0.05 m, every pixel
   // Throws rhap::Error naming the field: ranges non-finite, min < 0, max <= min, stride < 1,
   // floor height non-finite.

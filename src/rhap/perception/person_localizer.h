@@ -34,6 +34,21 @@ struct LocalizerParams {
   // from the border side) moved body_half_width_m towards the border (rhap's addition).
   int border_margin_px = 2;         // a mask within this of the side border is cut by it
   double body_half_width_m = 0.22;  // half a person's shoulder width
+  template <class V>
+  void visit(V& v) {
+    v.field("score_threshold", score_threshold, "α_mask: masks scoring less are dropped");
+    v.field("dilation_iterations", dilation_iterations, "mask dilation iterations ...");
+    v.field("dilation_kernel_px", dilation_kernel_px, "... of this odd kernel");
+    v.field("surface_to_centre_front_m", surface_to_centre_front_m,
+            "visible surface → body axis, seen from the front or back");
+    v.field("surface_to_centre_side_m", surface_to_centre_side_m, "... seen from the side");
+    v.field("head_mode", head_mode, "position of the head instead of the body");
+    v.field("head_fraction", head_fraction, "head mode: top fraction of the mask's pixels");
+    v.field("head_offset_m", head_offset_m, "head mode: offset along the viewing ray");
+    v.field("min_valid_pixels", min_valid_pixels, "fewer mask pixels with depth: no detection");
+    v.field("border_margin_px", border_margin_px, "a mask within this of a side border is cut");
+    v.field("body_half_width_m", body_half_width_m, "half a person's shoulder width");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };

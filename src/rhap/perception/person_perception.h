@@ -25,6 +25,19 @@ struct PersonPerceptionParams {
   // this long before it; tracks of people out of view or occluded live on (their ids survive,
   // tracker.max_unseen_s) but are not reported.
   double report_unseen_s = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v.group("localizer", localizer, "mask and depth → position");
+    v.field("use_backend_threshold", use_backend_threshold,
+            "the back-end's calibrated score threshold replaces localizer.score_threshold");
+    v.group("tracker", tracker, "detections → tracks");
+    v.field("heading_min_speed_mps", heading_min_speed_mps,
+            "tracks this fast place detections with their heading");
+    v.field("detect_every", detect_every, "segment every N-th frame");
+    v.field("report_unseen_s", report_unseen_s,
+            "confirmed tracks unseen at most this long before the last segmented frame are "
+            "reported");
+  }
   void validate() const;
 };
 

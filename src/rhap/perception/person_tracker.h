@@ -23,6 +23,18 @@ struct TrackerParams {
   double measurement_sigma_m = 0.05;     // σ_z of a detection
   double initial_speed_sigma_mps = 1.0;  // prior velocity uncertainty of a new track
   double max_speed_mps = 3.0;            // a fitted velocity faster than this is capped (counted)
+  template <class V>
+  void visit(V& v) {
+    v.field("gate_m", gate_m, "association gate on predicted-vs-detected distance");
+    v.field("gate_growth_mps", gate_growth_mps, "the gate widens by this per second unseen");
+    v.field("confirm_hits", confirm_hits, "detections before a track is reported");
+    v.field("max_unseen_s", max_unseen_s, "a track unseen this long is deleted");
+    v.field("acceleration_sigma_mps2", acceleration_sigma_mps2, "white-noise acceleration");
+    v.field("measurement_sigma_m", measurement_sigma_m, "σ of a detection");
+    v.field("initial_speed_sigma_mps", initial_speed_sigma_mps,
+            "prior velocity uncertainty of a new track");
+    v.field("max_speed_mps", max_speed_mps, "a faster fitted velocity is capped");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };

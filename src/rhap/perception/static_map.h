@@ -69,6 +69,29 @@ struct StaticMapParams {
   float prior_occupied_log_odds = 3.5f;
   float prior_free_log_odds = 0.0f;  // unknown: a new obstacle there needs two hits
 
+  // Every field but the geometry, which the map's user sets (the scene's, or the default room).
+  template <class V>
+  void visit(V& v) {
+    v.group("cloud", cloud, "depth image → rays");
+    v.field("hit_log_odds", hit_log_odds, "log-odds added by a hit");
+    v.field("miss_log_odds", miss_log_odds, "log-odds added by a miss");
+    v.field("clamp_min_log_odds", clamp_min_log_odds, "lower log-odds bound");
+    v.field("clamp_max_log_odds", clamp_max_log_odds, "upper log-odds bound");
+    v.field("occupancy_threshold", occupancy_threshold, "occupied iff p > this");
+    v.field("min_component_voxels", min_component_voxels, "smaller components are dropped");
+    v.field("sdf_truncation_m", sdf_truncation_m, "the 3-D SDF is clamped to ±this");
+    v.group("floor_band", floor_band, "heights that block walking");
+    v.field("floor_truncation_m", floor_truncation_m, "the 2-D floor field is clamped to ±this");
+    v.field("discretize_rays", discretize_rays, "one ray per distinct end voxel");
+    v.field("incremental", incremental, "false: recompute filter and fields in full each frame");
+    v.field("full_recompute_fraction", full_recompute_fraction,
+            "windows covering more of the map: full recompute");
+    v.field("tile_voxels", tile_voxels, "edge of the tiles changes are grouped into");
+    v.field("prior_occupied_log_odds", prior_occupied_log_odds,
+            "seed map: log-odds of its occupied voxels");
+    v.field("prior_free_log_odds", prior_free_log_odds, "... and of its free voxels");
+  }
+
   // The release's settings: rays 0.8–15 m (map size and voxel are the default's).
   static StaticMapParams original_release();
   // Throws rhap::Error naming the field (non-cubic voxels, hit <= 0, miss >= 0, clamps not

@@ -32,6 +32,21 @@ struct TrackParams {
   double duplicate_position_tolerance_m = 1e-6;  // same timestamp and within this: a duplicate
   double max_gap_s = 4.0;  // resample(): a longer gap between samples is not bridged
 
+  template <class V>
+  void visit(V& v) {
+    v.field("window_s", window_s, "samples older than t_latest − this are dropped");
+    v.field("velocity_window_s", velocity_window_s, "samples the velocity fit uses");
+    v.field("velocity_time_constant_s", velocity_time_constant_s,
+            "age weighting of the fit (inf: unweighted)");
+    v.field("min_velocity_samples", min_velocity_samples, "fewer in the window: zero velocity");
+    v.field("min_velocity_span_s", min_velocity_span_s, "a shorter window: zero velocity");
+    v.field("duplicate_time_tolerance_s", duplicate_time_tolerance_s,
+            "|Δt| below this is the same timestamp");
+    v.field("duplicate_position_tolerance_m", duplicate_position_tolerance_m,
+            "same timestamp and within this: a duplicate");
+    v.field("max_gap_s", max_gap_s, "resampling does not bridge a longer gap");
+  }
+
   // Throws rhap::Error naming `where` and the field.
   void validate(const std::string& where) const;
 };

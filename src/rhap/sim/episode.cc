@@ -81,6 +81,7 @@ std::unique_ptr<WalkerWorld> make_walkers(const io::Scenario& sc, const EpisodeP
       WalkerParams wp;
       wp.robot_response = ep.people;
       wp.yield_distance_m = ep.yield_distance_m;
+      from_tree(ep.config.walkers, &wp, ep.config.source + ": walkers");
       walkers = std::make_unique<WalkerWorld>(floor_sdf, walker_goals, wp, seed);
       for (size_t i = 0; i < specs.size(); ++i) walkers->add(specs[i]);
     } catch (const Error& e) {
@@ -104,8 +105,11 @@ pipeline::PipelineParams pipeline_params(pipeline::PredictionMode mode, const Ep
   pp.composite.radius_growth_mps = ep.radius_growth_mps;
   pp.predictor.use_robot = ep.predictor_robot_factor;
   pp.predictor.speed_prior = ep.speed_prior;
-  from_tree(ep.receding_horizon_config, &pp.planner, "--config: receding_horizon");
-  from_tree(ep.predictor_config, &pp.predictor, "--config: predictor");
+  const EpisodeConfig& c = ep.config;
+  from_tree(c.receding_horizon, &pp.planner, c.source + ": receding_horizon");
+  from_tree(c.predictor, &pp.predictor, c.source + ": predictor");
+  from_tree(c.composite, &pp.composite, c.source + ": composite");
+  from_tree(c.tracks, &pp.tracks, c.source + ": tracks");
   return pp;
 }
 
@@ -212,6 +216,8 @@ struct RgbdSensing {
     pipeline::FrontEndParams fp = pipeline::FrontEndParams::mapping(occ.geometry());
     fp.perception.detect_every = ep.detect_every;
     fp.map_from_camera = ep.map_from_camera;
+    from_tree(ep.config.perception, &fp.perception, ep.config.source + ": perception");
+    from_tree(ep.config.static_map, &fp.map, ep.config.source + ": static_map");
     front_end =
         std::make_unique<pipeline::RgbdFrontEnd>(perception::make_segmenter(ep.backend), fp, &occ);
     if (!ep.record_frames_dir.empty())
@@ -405,6 +411,38 @@ class PositionSensing {
 };
 
 }  // namespace
+
+void EpisodeConfig::check() const {
+  // Each section onto the closed loop's defaults; a value the section's validate() refuses is
+  // reported with the file and the section it came from.
+  const auto validated = [&](const char* section, const auto& params) {
+    try {
+      params.validate();
+    } catch (const Error& e) {
+      throw Error(source + ": " + section + ": " + e.what());
+    }
+  };
+  EpisodeParams ep;
+  ep.config = *this;
+  const pipeline::PipelineParams pp = pipeline_params(pipeline::PredictionMode::kRhap, ep);
+  validated("receding_horizon", pp.planner);
+  validated("predictor", pp.predictor);
+  validated("composite", pp.composite);
+  WalkerParams wp;
+  from_tree(walkers, &wp, source + ": walkers");
+  validated("walkers", wp);
+  pipeline::FrontEndParams fp = pipeline::FrontEndParams::mapping(
+      grid::GridGeometry3::make(Vec3i(16, 16, 8), Vec3::Zero(), 0.05));
+  from_tree(perception, &fp.perception, source + ": perception");
+  from_tree(static_map, &fp.map, source + ": static_map");
+  validated("perception", fp.perception);
+  validated("static_map", fp.map);
+  try {
+    pp.tracks.validate("tracks");
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
+  }
+}
 
 const char* to_string(Sensing s) { return s == Sensing::kRgbd ? "rgbd" : "oracle"; }
 

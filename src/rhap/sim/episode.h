@@ -26,6 +26,22 @@ const char* to_string(Sensing s);
 // "oracle" | "rgbd" (rhap::Error otherwise).
 Sensing parse_sensing(const std::string& name);
 
+// A parameter file's sections (core/params.h; rhap sim --config) that a run applies last, over
+// its own settings and the options: only the keys they hold change.
+struct EpisodeConfig {
+  ParamTree receding_horizon;       // planning::RecedingHorizonParams (its planner included)
+  ParamTree predictor;              // prediction::GpPredictorParams
+  ParamTree composite;              // distance::CompositeParams of the predicted fields
+  ParamTree tracks;                 // prediction::TrackParams of the pipeline's person tracks
+  ParamTree walkers;                // sim::WalkerParams of the simulated people
+  ParamTree perception;             // perception::PersonPerceptionParams (rgbd sensing)
+  ParamTree static_map;             // perception::StaticMapParams but the geometry (rgbd sensing)
+  std::string source = "--config";  // where the sections came from (a file), for messages
+  // Applies every section onto the closed loop's defaults and validates them: rhap::Error naming
+  // source, section and key (call before any run).
+  void check() const;
+};
+
 struct EpisodeParams {
   Sensing sensing = Sensing::kOracle;
   // kRgbd: the HSR head camera (xtion_640x480) renders at camera_hz; the back-end ("truth",
@@ -70,9 +86,7 @@ struct EpisodeParams {
   // kRgbd: also write every rendered camera frame, with the robot's configuration, to this folder
   // (io/rgbd_sequence.h; empty: none), a log a robot driver can replay (examples/driver/).
   std::string record_frames_dir;
-  // Parameter files' sections (core/params.h; rhap sim --config), applied last over the closed
-  // loop's receding-horizon planner and predictor: only the keys they hold change.
-  ParamTree receding_horizon_config, predictor_config;
+  EpisodeConfig config;  // a parameter file's sections, applied last
   double record_period_s = 0.2;
 };
 

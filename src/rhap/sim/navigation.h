@@ -25,6 +25,15 @@ struct NavigationParams {
   double approach_radius_m = 0.8;     // near the goal ...
   double approach_clearance_m = 0.1;  // ... cells this far from obstacles are walkable too
   double band_penalty = 20.0;         // extra cost factor at an obstacle's surface
+  template <class V>
+  void visit(V& v) {
+    v.field("clearance_m", clearance_m, "a cell is walkable when its SDF is at least this");
+    v.field("lookahead_m", lookahead_m, "how far down the descent the steering target lies");
+    v.field("approach_radius_m", approach_radius_m, "near the goal ...");
+    v.field("approach_clearance_m", approach_clearance_m,
+            "... cells this far from obstacles are walkable too");
+    v.field("band_penalty", band_penalty, "extra cost factor at an obstacle's surface");
+  }
 };
 
 class NavigationField {

@@ -66,6 +66,37 @@ struct WalkerParams {
   double max_speed_factor = 1.3;  // ‖v‖ ≤ this·s_pref
   double max_substep_s = 0.05;    // Euler substep
   NavigationParams navigation;    // walkable clearance, lookahead
+  template <class V>
+  void visit(V& v) {
+    v.choice(
+        "robot_response", robot_response, [](RobotResponse r) { return to_string(r); },
+        parse_robot_response, "give-way, yield-late or ignore");
+    v.field("speed_min_mps", speed_min_mps, "preferred speed ~ U[min, max], drawn per trip");
+    v.field("speed_max_mps", speed_max_mps, "");
+    v.field("relaxation_time_s", relaxation_time_s, "τ");
+    v.field("radius_m", radius_m, "r_i, the person cylinder");
+    v.field("slow_radius_m", slow_radius_m, "walkers slow down this close to a goal ...");
+    v.field("min_speed_fraction", min_speed_fraction, "... to no less than this × s_pref");
+    v.field("arrival_radius_m", arrival_radius_m, "a goal this close is reached");
+    v.field("pause_min_s", pause_min_s, "pause at a goal ~ U[min, max]");
+    v.field("pause_max_s", pause_max_s, "");
+    v.field("person_repulsion_mps2", person_repulsion_mps2, "A_p");
+    v.field("person_range_m", person_range_m, "B_p");
+    v.field("obstacle_repulsion_mps2", obstacle_repulsion_mps2, "A_o");
+    v.field("obstacle_range_m", obstacle_range_m, "B_o");
+    v.field("robot_repulsion_mps2", robot_repulsion_mps2, "A_r");
+    v.field("robot_range_m", robot_range_m, "B_r");
+    v.field("robot_sidestep_mps2", robot_sidestep_mps2, "A_s: sideways push around a robot");
+    v.field("robot_react_distance_m", robot_react_distance_m,
+            "the robot is ignored farther than this from its edge");
+    v.field("yield_distance_m", yield_distance_m,
+            "yield-late: a robot part this close ahead slows the walker ...");
+    v.field("yield_stop_distance_m", yield_stop_distance_m, "... to a stop at this distance");
+    v.field("yield_reset_s", yield_reset_s, "a yield ends after this long with the way clear");
+    v.field("max_speed_factor", max_speed_factor, "‖v‖ ≤ this × s_pref");
+    v.field("max_substep_s", max_substep_s, "Euler substep");
+    v.group("navigation", navigation, "walkable clearance, lookahead");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };
