@@ -166,6 +166,211 @@ double yaml_number(const YAML::Node& n, const std::string& key, const std::strin
   return v;
 }
 
+// ---- read_ros_map's steps ----
+
+// The map YAML's root; throws when the file is missing, is not YAML or is not a mapping.
+YAML::Node load_map_yaml(const std::string& yaml_path) {
+  std::error_code ec;
+  if (!fs::exists(yaml_path, ec)) throw Error(yaml_path + ": map YAML file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::Exception& e) {
+    throw Error(yaml_path + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap()) {
+    throw Error(yaml_path + ": a map YAML must be a mapping of keys (" + kAllowedKeys + ")");
+  }
+  return root;
+}
+
+// `resolution` in metres per pixel, within [0.1 mm, 100 m]: beyond, distances underflow to 0 or
+// overflow to infinity.
+double yaml_resolution_m(const YAML::Node& v, const std::string& yaml_path) {
+  const double resolution_m = yaml_number(v, "resolution", yaml_path);
+  if (!(resolution_m >= 1e-4 && resolution_m <= 100.0)) {
+    throw Error(yaml_path + ": 'resolution' is " + v.Scalar() +
+                "; it must lie in [0.0001, 100] (metres per pixel)");
+  }
+  return resolution_m;
+}
+
+// `origin` [x, y, yaw] of the lower-left corner; the yaw must be 0 (no rotated maps).
+Vec3 yaml_origin(const YAML::Node& v, const std::string& yaml_path) {
+  if (!v.IsSequence() || v.size() != 3) {
+    throw Error(yaml_path + ": 'origin' must be a list [x, y, yaw] of 3 numbers");
+  }
+  Vec3 origin;
+  for (int k = 0; k < 3; ++k) origin[k] = yaml_number(v[k], "origin", yaml_path);
+  if (origin[2] != 0.0) {
+    throw Error(yaml_path + ": origin yaw is " + v[2].Scalar() +
+                " rad; rotated maps are not supported (yaw must be 0)");
+  }
+  return origin;
+}
+
+// `negate`: 0 or 1, written as an integer or as a boolean.
+bool yaml_negate(const YAML::Node& v, const std::string& yaml_path) {
+  int n = -1;
+  try {
+    n = v.as<int>();
+  } catch (const YAML::Exception&) {
+    try {
+      n = v.as<bool>() ? 1 : 0;
+    } catch (const YAML::Exception&) {
+      n = -1;
+    }
+  }
+  if (n != 0 && n != 1) {
+    throw Error(yaml_path + ": 'negate' must be 0 or 1" +
+                (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
+  }
+  return n == 1;
+}
+
+// `mode`: "trinary" or "raw"; "scale" is refused with its reason.
+std::string yaml_mode(const YAML::Node& v, const std::string& yaml_path) {
+  const std::string mode = v.IsScalar() ? v.Scalar() : "";
+  if (mode == "scale") {
+    throw Error(yaml_path + ": mode 'scale' is not supported (it yields graded costs, rhap " +
+                "needs occupied/free/unknown); use 'trinary' or 'raw'");
+  }
+  if (mode != "trinary" && mode != "raw") {
+    throw Error(yaml_path + ": 'mode' must be 'trinary' or 'raw'" +
+                (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
+  }
+  return mode;
+}
+
+// The map YAML's keys as read (the image name unresolved), and which required keys were seen.
+struct MapYaml {
+  RosMap map;
+  std::string image;
+  bool have_image = false, have_resolution = false, have_origin = false;
+};
+
+// Reads one key of the map YAML into `out`; an unknown key is an error.
+void read_map_key(const std::string& key, const YAML::Node& v, const std::string& yaml_path,
+                  MapYaml* out) {
+  RosMap& map = out->map;
+  if (key == "image") {
+    if (!v.IsScalar() || v.Scalar().empty()) {
+      throw Error(yaml_path + ": 'image' must be a non-empty file name");
+    }
+    out->image = v.Scalar();
+    out->have_image = true;
+  } else if (key == "resolution") {
+    map.resolution_m = yaml_resolution_m(v, yaml_path);
+    out->have_resolution = true;
+  } else if (key == "origin") {
+    map.origin = yaml_origin(v, yaml_path);
+    out->have_origin = true;
+  } else if (key == "negate") {
+    map.negate = yaml_negate(v, yaml_path);
+  } else if (key == "occupied_thresh") {
+    map.occupied_thresh = yaml_number(v, key, yaml_path);
+  } else if (key == "free_thresh") {
+    map.free_thresh = yaml_number(v, key, yaml_path);
+  } else if (key == "mode") {
+    map.mode = yaml_mode(v, yaml_path);
+  } else {
+    throw Error(yaml_path + ": unknown key '" + key + "'; allowed keys: " + kAllowedKeys);
+  }
+}
+
+// Every key of the map YAML in file order, then the required keys and
+// 0 ≤ free_thresh ≤ occupied_thresh ≤ 1.
+MapYaml read_map_keys(const YAML::Node& root, const std::string& yaml_path) {
+  MapYaml out;
+  for (const auto& kv : root) {
+    std::string key;
+    try {
+      key = kv.first.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw Error(yaml_path + ": map YAML keys must be strings; allowed: " + kAllowedKeys);
+    }
+    read_map_key(key, kv.second, yaml_path, &out);
+  }
+  if (!out.have_image) throw Error(yaml_path + ": missing required key 'image' (the map's image)");
+  if (!out.have_resolution) {
+    throw Error(yaml_path + ": missing required key 'resolution' (m/pixel)");
+  }
+  if (!out.have_origin) throw Error(yaml_path + ": missing required key 'origin' [x, y, yaw]");
+  const RosMap& map = out.map;
+  if (!(0.0 <= map.free_thresh && map.free_thresh <= map.occupied_thresh &&
+        map.occupied_thresh <= 1.0)) {
+    throw Error(yaml_path + ": thresholds free_thresh " + shortest(map.free_thresh) +
+                " and occupied_thresh " + shortest(map.occupied_thresh) +
+                " must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  }
+  return out;
+}
+
+// Resolves `image` against the YAML's folder into map->image_path and reads it; mode 'raw' needs
+// an 8-bit image.
+GrayImage read_map_image(const std::string& yaml_path, const std::string& image, RosMap* map) {
+  fs::path img_path(image);
+  if (img_path.is_relative()) img_path = fs::path(yaml_path).parent_path() / img_path;
+  map->image_path = img_path.string();
+  std::error_code ec;
+  if (!fs::exists(img_path, ec)) {
+    throw Error(yaml_path + ": map image " + map->image_path + " (key 'image') not found");
+  }
+  GrayImage img = read_gray_image(map->image_path);
+  if (map->mode == "raw" && img.maxval != 255) {
+    throw Error(map->image_path + ": mode 'raw' needs an 8-bit image (maxval 255), this one has " +
+                "maxval " + std::to_string(img.maxval));
+  }
+  return img;
+}
+
+// Occupancy probability p of sample v at image row r, column c, or `unknown`: raw mode reads
+// v ≤ 100 as percent and 255 as unknown; trinary mode p = (maxval − v)/maxval (v/maxval negated).
+double pixel_occupancy(const RosMap& map, int v, double maxval, int64_t r, int64_t c,
+                       bool* unknown) {
+  *unknown = false;
+  if (map.mode != "raw") return map.negate ? v / maxval : (maxval - v) / maxval;
+  const int raw = map.negate ? 255 - v : v;
+  if (raw == 255) {
+    *unknown = true;
+    return 0.0;
+  }
+  if (raw <= 100) return raw / 100.0;
+  throw Error(map.image_path + ": pixel at row " + std::to_string(r) + ", column " +
+              std::to_string(c) + " has raw value " + std::to_string(raw) +
+              "; mode 'raw' allows 0..100 (occupancy percent) and 255 (unknown)");
+}
+
+// The occupancy grid and unknown mask from the image (row r is grid y index height − 1 − r):
+// p > occupied_thresh occupied, p < free_thresh free, otherwise (or raw 255) unknown.
+void fill_map_grids(const GrayImage& img, const std::string& yaml_path,
+                    const RosMapOptions& options, RosMap* map) {
+  const auto g = grid::GridGeometry2::make(
+      Vec2i(img.width, img.height),
+      Vec2(map->origin[0], map->origin[1]) + Vec2::Constant(0.5 * map->resolution_m),
+      map->resolution_m, yaml_path);
+  map->occupancy = grid::OccupancyGrid2(g, 0);
+  map->unknown_mask = grid::Grid2<uint8_t>(g, 0);
+  const double maxval = img.maxval;
+  const uint8_t unknown_value = options.unknown_is_occupied ? 1 : 0;
+  for (int64_t r = 0; r < img.height; ++r) {
+    for (int64_t c = 0; c < img.width; ++c) {
+      const int v = img.samples[static_cast<size_t>(r * img.width + c)];
+      const Vec2i idx(c, img.height - 1 - r);
+      bool unknown = false;
+      const double p = pixel_occupancy(*map, v, maxval, r, c, &unknown);
+      uint8_t occ = 0;
+      if (!unknown && p > map->occupied_thresh) {
+        occ = 1;
+      } else if (unknown || !(p < map->free_thresh)) {
+        map->unknown_mask.at(idx) = 1;
+        occ = unknown_value;
+      }
+      map->occupancy.at(idx) = occ;
+    }
+  }
+}
+
 }  // namespace
 
 GrayImage read_gray_image(const std::string& path) {
@@ -281,146 +486,11 @@ void write_pgm(const std::string& path, const GrayImage& image) {
 }
 
 RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options) {
-  std::error_code ec;
-  if (!fs::exists(yaml_path, ec)) throw Error(yaml_path + ": map YAML file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw Error(yaml_path + ": malformed YAML: " + e.what());
-  }
-  if (!root.IsMap()) {
-    throw Error(yaml_path + ": a map YAML must be a mapping of keys (" + kAllowedKeys + ")");
-  }
-  RosMap map;
-  bool have_image = false, have_resolution = false, have_origin = false;
-  std::string image;
-  for (const auto& kv : root) {
-    std::string key;
-    try {
-      key = kv.first.as<std::string>();
-    } catch (const YAML::Exception&) {
-      throw Error(yaml_path + ": map YAML keys must be strings; allowed: " + kAllowedKeys);
-    }
-    const YAML::Node& v = kv.second;
-    if (key == "image") {
-      if (!v.IsScalar() || v.Scalar().empty()) {
-        throw Error(yaml_path + ": 'image' must be a non-empty file name");
-      }
-      image = v.Scalar();
-      have_image = true;
-    } else if (key == "resolution") {
-      map.resolution_m = yaml_number(v, key, yaml_path);
-      // 0.1 mm to 100 m per pixel: beyond, distances underflow to 0 or overflow to infinity.
-      if (!(map.resolution_m >= 1e-4 && map.resolution_m <= 100.0)) {
-        throw Error(yaml_path + ": 'resolution' is " + v.Scalar() +
-                    "; it must lie in [0.0001, 100] (metres per pixel)");
-      }
-      have_resolution = true;
-    } else if (key == "origin") {
-      if (!v.IsSequence() || v.size() != 3) {
-        throw Error(yaml_path + ": 'origin' must be a list [x, y, yaw] of 3 numbers");
-      }
-      for (int k = 0; k < 3; ++k) map.origin[k] = yaml_number(v[k], "origin", yaml_path);
-      if (map.origin[2] != 0.0) {
-        throw Error(yaml_path + ": origin yaw is " + v[2].Scalar() +
-                    " rad; rotated maps are not supported (yaw must be 0)");
-      }
-      have_origin = true;
-    } else if (key == "negate") {
-      int n = -1;
-      try {
-        n = v.as<int>();
-      } catch (const YAML::Exception&) {
-        try {
-          n = v.as<bool>() ? 1 : 0;
-        } catch (const YAML::Exception&) {
-          n = -1;
-        }
-      }
-      if (n != 0 && n != 1) {
-        throw Error(yaml_path + ": 'negate' must be 0 or 1" +
-                    (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
-      }
-      map.negate = n == 1;
-    } else if (key == "occupied_thresh") {
-      map.occupied_thresh = yaml_number(v, key, yaml_path);
-    } else if (key == "free_thresh") {
-      map.free_thresh = yaml_number(v, key, yaml_path);
-    } else if (key == "mode") {
-      map.mode = v.IsScalar() ? v.Scalar() : "";
-      if (map.mode == "scale") {
-        throw Error(yaml_path + ": mode 'scale' is not supported (it yields graded costs, rhap " +
-                    "needs occupied/free/unknown); use 'trinary' or 'raw'");
-      }
-      if (map.mode != "trinary" && map.mode != "raw") {
-        throw Error(yaml_path + ": 'mode' must be 'trinary' or 'raw'" +
-                    (v.IsScalar() ? ", got '" + v.Scalar() + "'" : ""));
-      }
-    } else {
-      throw Error(yaml_path + ": unknown key '" + key + "'; allowed keys: " + kAllowedKeys);
-    }
-  }
-  if (!have_image) throw Error(yaml_path + ": missing required key 'image' (the map's image)");
-  if (!have_resolution) throw Error(yaml_path + ": missing required key 'resolution' (m/pixel)");
-  if (!have_origin) throw Error(yaml_path + ": missing required key 'origin' [x, y, yaw]");
-  if (!(0.0 <= map.free_thresh && map.free_thresh <= map.occupied_thresh &&
-        map.occupied_thresh <= 1.0)) {
-    throw Error(yaml_path + ": thresholds free_thresh " + shortest(map.free_thresh) +
-                " and occupied_thresh " + shortest(map.occupied_thresh) +
-                " must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
-  }
-
-  fs::path img_path(image);
-  if (img_path.is_relative()) img_path = fs::path(yaml_path).parent_path() / img_path;
-  map.image_path = img_path.string();
-  if (!fs::exists(img_path, ec)) {
-    throw Error(yaml_path + ": map image " + map.image_path + " (key 'image') not found");
-  }
-  const GrayImage img = read_gray_image(map.image_path);
-  if (map.mode == "raw" && img.maxval != 255) {
-    throw Error(map.image_path + ": mode 'raw' needs an 8-bit image (maxval 255), this one has " +
-                "maxval " + std::to_string(img.maxval));
-  }
-
-  const auto g = grid::GridGeometry2::make(
-      Vec2i(img.width, img.height),
-      Vec2(map.origin[0], map.origin[1]) + Vec2::Constant(0.5 * map.resolution_m), map.resolution_m,
-      yaml_path);
-  map.occupancy = grid::OccupancyGrid2(g, 0);
-  map.unknown_mask = grid::Grid2<uint8_t>(g, 0);
-  const double maxval = img.maxval;
-  const uint8_t unknown_value = options.unknown_is_occupied ? 1 : 0;
-  for (int64_t r = 0; r < img.height; ++r) {
-    for (int64_t c = 0; c < img.width; ++c) {
-      const int v = img.samples[static_cast<size_t>(r * img.width + c)];
-      const Vec2i idx(c, img.height - 1 - r);
-      double p = 0.0;
-      bool unknown = false;
-      if (map.mode == "raw") {
-        const int raw = map.negate ? 255 - v : v;
-        if (raw == 255) {
-          unknown = true;
-        } else if (raw <= 100) {
-          p = raw / 100.0;
-        } else {
-          throw Error(map.image_path + ": pixel at row " + std::to_string(r) + ", column " +
-                      std::to_string(c) + " has raw value " + std::to_string(raw) +
-                      "; mode 'raw' allows 0..100 (occupancy percent) and 255 (unknown)");
-        }
-      } else {
-        p = map.negate ? v / maxval : (maxval - v) / maxval;
-      }
-      uint8_t occ = 0;
-      if (!unknown && p > map.occupied_thresh) {
-        occ = 1;
-      } else if (unknown || !(p < map.free_thresh)) {
-        map.unknown_mask.at(idx) = 1;
-        occ = unknown_value;
-      }
-      map.occupancy.at(idx) = occ;
-    }
-  }
+  const YAML::Node root = load_map_yaml(yaml_path);
+  MapYaml parsed = read_map_keys(root, yaml_path);
+  RosMap map = std::move(parsed.map);
+  const GrayImage img = read_map_image(yaml_path, parsed.image, &map);
+  fill_map_grids(img, yaml_path, options, &map);
   return map;
 }
 

@@ -91,16 +91,11 @@ Pose3 to_pose(const urdf::Pose& pose) {
   return T;
 }
 
-}  // namespace
+// ---- URDF: the kinematic tree ----
 
-UrdfRobot UrdfRobot::load(const std::string& urdf_path, const std::string& spheres_yaml_path) {
-  return parse(read_text(urdf_path, "URDF"), read_text(spheres_yaml_path, "sphere YAML"), urdf_path,
-               spheres_yaml_path);
-}
-
-UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spheres_yaml,
-                           const std::string& urdf_where, const std::string& yaml_where) {
-  // ---- URDF: the kinematic tree ----
+// The parsed URDF model; throws naming `urdf_where` when urdfdom cannot read it.
+urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml,
+                                               const std::string& urdf_where) {
   urdf::ModelInterfaceSharedPtr model;
   try {
     model = urdf::parseURDF(urdf_xml);
@@ -111,186 +106,223 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
     throw Error(urdf_where +
                 ": malformed URDF (urdfdom could not parse it; its reason is on stderr)");
   }
+  return model;
+}
 
-  UrdfRobot robot;
-  robot.name_ = model->getName();
+// rhap's kind of a URDF joint inside the tree; floating and planar joints are refused.
+UrdfRobot::JointKind joint_kind(const urdf::Joint& j, const std::string& jw) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      return UrdfRobot::JointKind::kRevolute;
+    case urdf::Joint::PRISMATIC:
+      return UrdfRobot::JointKind::kPrismatic;
+    case urdf::Joint::FIXED:
+      return UrdfRobot::JointKind::kFixed;
+    case urdf::Joint::FLOATING:
+    case urdf::Joint::PLANAR:
+    default:
+      throw Error(jw +
+                  ": unsupported joint type (floating/planar/unknown); allowed inside the "
+                  "tree: revolute, continuous, prismatic, fixed (a planar base is chosen "
+                  "in the sphere YAML with base: {type: planar})");
+  }
+}
+
+// The links in depth-first order from the root and the joint ↔ child-link maps.
+struct UrdfTree {
+  std::vector<UrdfRobot::Link> links;
+  std::vector<std::string> link_names;
   std::map<std::string, int> joint_link;  // joint name → index of its child link
   std::map<int, std::string> link_joint;  // child link index → joint name
   std::map<int, urdf::JointConstSharedPtr> link_urdf_joint;
-  {
-    std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{model->getRoot(), -1}};
-    // urdfdom accepts a joint whose child is already in the tree (a closed kinematic loop): the
-    // walk would never end, so a link reached twice is an error.
-    std::set<std::string> seen;
-    while (!stack.empty()) {
-      auto [link, parent] = stack.back();
-      stack.pop_back();
-      if (!seen.insert(link->name).second) {
-        throw Error(urdf_where + ": link '" + link->name +
-                    "' is reached a second time (through joint '" +
-                    (link->parent_joint ? link->parent_joint->name : std::string("?")) +
-                    "'): the joints close a kinematic loop; a URDF must be a tree");
-      }
-      const int index = static_cast<int>(robot.links_.size());
-      Link L;
-      L.parent = parent;
-      if (parent >= 0) {
-        const urdf::JointConstSharedPtr& j = link->parent_joint;
-        const std::string jw = urdf_where + ": joint '" + j->name + "'";
-        switch (j->type) {
-          case urdf::Joint::REVOLUTE:
-          case urdf::Joint::CONTINUOUS:
-            L.kind = JointKind::kRevolute;
-            break;
-          case urdf::Joint::PRISMATIC:
-            L.kind = JointKind::kPrismatic;
-            break;
-          case urdf::Joint::FIXED:
-            L.kind = JointKind::kFixed;
-            break;
-          case urdf::Joint::FLOATING:
-          case urdf::Joint::PLANAR:
-          default:
-            throw Error(jw +
-                        ": unsupported joint type (floating/planar/unknown); allowed inside the "
-                        "tree: revolute, continuous, prismatic, fixed (a planar base is chosen "
-                        "in the sphere YAML with base: {type: planar})");
-        }
-        L.origin = to_pose(j->parent_to_joint_origin_transform);
-        if (L.kind != JointKind::kFixed) {
-          const Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
-          check(axis.allFinite() && axis.norm() > 1e-12, jw, "axis must be non-zero");
-          L.axis = axis.normalized();
-        }
-        joint_link[j->name] = index;
-        link_joint[index] = j->name;
-        link_urdf_joint[index] = j;
-      }
-      L.chain.push_back(index);
-      if (parent >= 0) {
-        const auto& pc = robot.links_[parent].chain;
-        L.chain.insert(L.chain.end(), pc.begin(), pc.end());
-      }
-      robot.links_.push_back(L);
-      robot.link_names_.push_back(link->name);
-      // Push children so that they pop in joint-name order.
-      std::vector<urdf::LinkConstSharedPtr> children(link->child_links.begin(),
-                                                     link->child_links.end());
-      std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) {
-        return a->parent_joint->name > b->parent_joint->name;
-      });
-      for (const auto& c : children) stack.push_back({c, index});
-    }
-  }
+};
 
-  // ---- sphere YAML ----
-  YAML::Node doc;
+// Sets L's kind, origin and axis from the URDF joint j above link `index`, and records the joint.
+void attach_joint(const urdf::JointConstSharedPtr& j, int index, const std::string& urdf_where,
+                  UrdfRobot::Link* L, UrdfTree* tree) {
+  const std::string jw = urdf_where + ": joint '" + j->name + "'";
+  L->kind = joint_kind(*j, jw);
+  L->origin = to_pose(j->parent_to_joint_origin_transform);
+  if (L->kind != UrdfRobot::JointKind::kFixed) {
+    const Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
+    check(axis.allFinite() && axis.norm() > 1e-12, jw, "axis must be non-zero");
+    L->axis = axis.normalized();
+  }
+  tree->joint_link[j->name] = index;
+  tree->link_joint[index] = j->name;
+  tree->link_urdf_joint[index] = j;
+}
+
+// Walks the URDF depth first from the root, siblings in joint-name order; a link reached twice
+// (a closed kinematic loop, which urdfdom accepts) is an error.
+UrdfTree walk_tree(const urdf::ModelInterface& model, const std::string& urdf_where) {
+  UrdfTree tree;
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{model.getRoot(), -1}};
+  std::set<std::string> seen;
+  while (!stack.empty()) {
+    auto [link, parent] = stack.back();
+    stack.pop_back();
+    if (!seen.insert(link->name).second) {
+      throw Error(urdf_where + ": link '" + link->name +
+                  "' is reached a second time (through joint '" +
+                  (link->parent_joint ? link->parent_joint->name : std::string("?")) +
+                  "'): the joints close a kinematic loop; a URDF must be a tree");
+    }
+    const int index = static_cast<int>(tree.links.size());
+    UrdfRobot::Link L;
+    L.parent = parent;
+    if (parent >= 0) attach_joint(link->parent_joint, index, urdf_where, &L, &tree);
+    L.chain.push_back(index);
+    if (parent >= 0) {
+      const auto& pc = tree.links[parent].chain;
+      L.chain.insert(L.chain.end(), pc.begin(), pc.end());
+    }
+    tree.links.push_back(L);
+    tree.link_names.push_back(link->name);
+    // Push children so that they pop in joint-name order.
+    std::vector<urdf::LinkConstSharedPtr> children(link->child_links.begin(),
+                                                   link->child_links.end());
+    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) {
+      return a->parent_joint->name > b->parent_joint->name;
+    });
+    for (const auto& c : children) stack.push_back({c, index});
+  }
+  return tree;
+}
+
+// ---- sphere YAML ----
+
+// The sphere YAML document; throws naming `yaml_where` when it is not YAML.
+YAML::Node load_sphere_yaml(const std::string& spheres_yaml, const std::string& yaml_where) {
   try {
-    doc = YAML::Load(spheres_yaml);
+    return YAML::Load(spheres_yaml);
   } catch (const YAML::Exception& e) {
     throw Error(yaml_where + ": malformed YAML: " + e.what());
   }
-  check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "spheres"}, yaml_where);
-  if (doc["name"]) robot.name_ = as_string(doc["name"], yaml_where + ": name");
-  if (doc["workspace_dim"]) {
-    const double wd = as_double(doc["workspace_dim"], yaml_where + ": workspace_dim");
-    check(wd == 2.0 || wd == 3.0, yaml_where + ": workspace_dim", "must be 2 or 3");
-    robot.workspace_dim_ = static_cast<int>(wd);
-  }
+}
 
-  std::vector<std::string> base_names;
-  std::vector<double> base_vmax(3, kInf);
-  if (doc["base"]) {
-    const std::string bw = yaml_where + ": base";
-    const YAML::Node base = doc["base"];
-    check_map_keys(base, {"type", "joint_names", "velocity_max"}, bw);
-    const std::string type = as_string(required(base, "type", bw), bw + ".type");
-    if (type == "planar") {
-      robot.base_type_ = BaseType::kPlanarSE2;
-      robot.base_dof_ = 3;
-      base_names = {"x", "y", "theta"};
-      if (base["joint_names"]) {
-        const YAML::Node names = base["joint_names"];
-        check(names.IsSequence() && names.size() == 3, bw + ".joint_names",
-              "expected a list of 3 names");
-        for (int i = 0; i < 3; ++i) {
-          base_names[i] = as_string(names[i], bw + ".joint_names[" + std::to_string(i) + "]");
-        }
-      }
-      if (base["velocity_max"]) {
-        base_vmax = as_numbers(base["velocity_max"], 3, bw + ".velocity_max");
-      }
-    } else if (type == "fixed") {
-      check(!base["joint_names"] && !base["velocity_max"], bw,
-            "joint_names and velocity_max are for type: planar only");
-    } else {
-      throw Error(bw + ".type: unknown base type '" + type + "' (allowed: planar, fixed)");
-    }
-  }
+// The YAML's base: a planar SE(2) base (x, y, θ names and velocity bounds) or a fixed root.
+struct BaseSpec {
+  BaseType type = BaseType::kVector;
+  int dof = 0;
+  std::vector<std::string> names;
+  std::vector<double> velocity_max = std::vector<double>(3, kInf);
+};
 
-  // Active joints.
-  std::vector<int> active;  // link indices of the active joints, in q order
-  if (doc["joints"]) {
-    const std::string jw = yaml_where + ": joints";
-    const YAML::Node joints = doc["joints"];
-    check(joints.IsSequence(), jw, "expected a list of joint names");
-    std::set<std::string> seen;
-    for (size_t i = 0; i < joints.size(); ++i) {
-      const std::string w = jw + "[" + std::to_string(i) + "]";
-      const std::string name = as_string(joints[i], w);
-      check(seen.insert(name).second, w, "joint '" + name + "' is listed twice");
-      const auto it = joint_link.find(name);
-      check(it != joint_link.end(), w, "unknown joint '" + name + "' (not in " + urdf_where + ")");
-      const int li = it->second;
-      check(robot.links_[li].kind != JointKind::kFixed, w, "joint '" + name + "' is fixed");
-      check(!link_urdf_joint[li]->mimic, w,
-            "joint '" + name + "' is a mimic joint; list the joint it mimics instead");
-      active.push_back(li);
+// Reads `base: {type, joint_names, velocity_max}`; the default (no key) is a fixed root.
+BaseSpec parse_base(const YAML::Node& doc, const std::string& yaml_where) {
+  BaseSpec spec;
+  if (!doc["base"]) return spec;
+  const std::string bw = yaml_where + ": base";
+  const YAML::Node base = doc["base"];
+  check_map_keys(base, {"type", "joint_names", "velocity_max"}, bw);
+  const std::string type = as_string(required(base, "type", bw), bw + ".type");
+  if (type == "planar") {
+    spec.type = BaseType::kPlanarSE2;
+    spec.dof = 3;
+    spec.names = {"x", "y", "theta"};
+    if (base["joint_names"]) {
+      const YAML::Node names = base["joint_names"];
+      check(names.IsSequence() && names.size() == 3, bw + ".joint_names",
+            "expected a list of 3 names");
+      for (int i = 0; i < 3; ++i) {
+        spec.names[i] = as_string(names[i], bw + ".joint_names[" + std::to_string(i) + "]");
+      }
     }
+    if (base["velocity_max"]) {
+      spec.velocity_max = as_numbers(base["velocity_max"], 3, bw + ".velocity_max");
+    }
+  } else if (type == "fixed") {
+    check(!base["joint_names"] && !base["velocity_max"], bw,
+          "joint_names and velocity_max are for type: planar only");
   } else {
-    for (int li = 1; li < static_cast<int>(robot.links_.size()); ++li) {
-      if (robot.links_[li].kind != JointKind::kFixed && !link_urdf_joint[li]->mimic) {
+    throw Error(bw + ".type: unknown base type '" + type + "' (allowed: planar, fixed)");
+  }
+  return spec;
+}
+
+// Link indices of the active joints in q order: those listed under `joints`, or by default every
+// non-fixed, non-mimic joint in tree order.
+std::vector<int> active_joints(const YAML::Node& doc, const UrdfTree& tree,
+                               const std::string& urdf_where, const std::string& yaml_where) {
+  std::vector<int> active;
+  if (!doc["joints"]) {
+    for (int li = 1; li < static_cast<int>(tree.links.size()); ++li) {
+      if (tree.links[li].kind != UrdfRobot::JointKind::kFixed &&
+          !tree.link_urdf_joint.at(li)->mimic) {
         active.push_back(li);
       }
     }
+    return active;
   }
-  robot.dof_ = robot.base_dof_ + static_cast<int>(active.size());
+  const std::string jw = yaml_where + ": joints";
+  const YAML::Node joints = doc["joints"];
+  check(joints.IsSequence(), jw, "expected a list of joint names");
+  std::set<std::string> seen;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const std::string w = jw + "[" + std::to_string(i) + "]";
+    const std::string name = as_string(joints[i], w);
+    check(seen.insert(name).second, w, "joint '" + name + "' is listed twice");
+    const auto it = tree.joint_link.find(name);
+    check(it != tree.joint_link.end(), w,
+          "unknown joint '" + name + "' (not in " + urdf_where + ")");
+    const int li = it->second;
+    check(tree.links[li].kind != UrdfRobot::JointKind::kFixed, w, "joint '" + name + "' is fixed");
+    check(!tree.link_urdf_joint.at(li)->mimic, w,
+          "joint '" + name + "' is a mimic joint; list the joint it mimics instead");
+    active.push_back(li);
+  }
+  return active;
+}
+
+// Gives the active joints q indices from base_dof on, then couples each mimic joint to its
+// master, v = multiplier·q[master] + offset (held at the offset when the master is not active).
+void assign_coordinates(const std::vector<int>& active, int base_dof, const std::string& urdf_where,
+                        UrdfTree* tree) {
   for (size_t i = 0; i < active.size(); ++i) {
-    robot.links_[active[i]].q_index = robot.base_dof_ + static_cast<int>(i);
+    tree->links[active[i]].q_index = base_dof + static_cast<int>(i);
   }
-  // Mimic joints follow their master (held at the offset when the master is not active).
-  for (int li = 1; li < static_cast<int>(robot.links_.size()); ++li) {
-    const auto& mimic = link_urdf_joint[li]->mimic;
-    if (!mimic || robot.links_[li].kind == JointKind::kFixed) continue;
-    const std::string w = urdf_where + ": joint '" + link_joint[li] + "'";
-    const auto it = joint_link.find(mimic->joint_name);
-    check(it != joint_link.end(), w, "mimics unknown joint '" + mimic->joint_name + "'");
-    check(!link_urdf_joint[it->second]->mimic, w, "mimics a mimic joint (chains unsupported)");
-    Link& L = robot.links_[li];
-    L.q_index = robot.links_[it->second].q_index;
+  for (int li = 1; li < static_cast<int>(tree->links.size()); ++li) {
+    const auto& mimic = tree->link_urdf_joint.at(li)->mimic;
+    if (!mimic || tree->links[li].kind == UrdfRobot::JointKind::kFixed) continue;
+    const std::string w = urdf_where + ": joint '" + tree->link_joint.at(li) + "'";
+    const auto it = tree->joint_link.find(mimic->joint_name);
+    check(it != tree->joint_link.end(), w, "mimics unknown joint '" + mimic->joint_name + "'");
+    check(!tree->link_urdf_joint.at(it->second)->mimic, w,
+          "mimics a mimic joint (chains unsupported)");
+    UrdfRobot::Link& L = tree->links[li];
+    L.q_index = tree->links[it->second].q_index;
     L.multiplier = mimic->multiplier;
     L.offset = mimic->offset;
   }
+}
 
-  // Names and limits.
-  robot.joint_names_ = base_names;
-  robot.limits_ = unbounded_limits(robot.dof_);
-  for (int i = 0; i < robot.base_dof_; ++i) robot.limits_.velocity_max[i] = base_vmax[i];
+// Limits over q: the base's velocity bounds, then each active joint's URDF <limit> (position
+// bounds except for continuous joints; a velocity of 0 means unbounded), completed and checked.
+JointLimits joint_limits(const BaseSpec& base, const std::vector<int>& active, int dof,
+                         const UrdfTree& tree, const std::string& urdf_where) {
+  JointLimits limits = unbounded_limits(dof);
+  for (int i = 0; i < base.dof; ++i) limits.velocity_max[i] = base.velocity_max[i];
   for (size_t i = 0; i < active.size(); ++i) {
-    const int qi = robot.base_dof_ + static_cast<int>(i);
-    const auto& j = link_urdf_joint[active[i]];
-    robot.joint_names_.push_back(j->name);
+    const int qi = base.dof + static_cast<int>(i);
+    const auto& j = tree.link_urdf_joint.at(active[i]);
     if (j->limits) {
       if (j->type != urdf::Joint::CONTINUOUS) {
-        robot.limits_.lower[qi] = j->limits->lower;
-        robot.limits_.upper[qi] = j->limits->upper;
+        limits.lower[qi] = j->limits->lower;
+        limits.upper[qi] = j->limits->upper;
       }
-      if (j->limits->velocity > 0.0) robot.limits_.velocity_max[qi] = j->limits->velocity;
+      if (j->limits->velocity > 0.0) limits.velocity_max[qi] = j->limits->velocity;
     }
   }
-  robot.limits_ = complete_limits(robot.limits_, robot.dof_, urdf_where + " limits");
+  return complete_limits(limits, dof, urdf_where + " limits");
+}
 
-  // Spheres.
+// The required `spheres` list of {link, centre, radius}, each on a link of the tree.
+std::vector<BodySphere> parse_spheres(const YAML::Node& doc, const UrdfRobot& robot,
+                                      const std::string& urdf_where,
+                                      const std::string& yaml_where) {
+  std::vector<BodySphere> out;
   const std::string sw = yaml_where + ": spheres";
   const YAML::Node spheres = required(doc, "spheres", yaml_where);
   check(spheres.IsSequence(), sw, "expected a list of {link, centre, radius}");
@@ -304,25 +336,66 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
     const std::vector<double> c = as_numbers(required(s, "centre", w), 3, w + ".centre");
     const double r = as_double(required(s, "radius", w), w + ".radius");
     check(r >= 0.0, w + ".radius", "must be >= 0, got " + std::to_string(r));
-    robot.spheres_.push_back(BodySphere{li, Vec3(c[0], c[1], c[2]), r});
+    out.push_back(BodySphere{li, Vec3(c[0], c[1], c[2]), r});
   }
+  return out;
+}
 
-  // A planar robot must keep its spheres (and their motion) in z = 0.
-  if (robot.workspace_dim_ == 2) {
-    for (int trial = 0; trial < 2; ++trial) {
-      VecX q = VecX::Zero(robot.dof_);
-      for (int i = 0; trial == 1 && i < robot.dof_; ++i) {
-        q[i] = std::clamp(0.3 * (i + 1), robot.limits_.lower[i], robot.limits_.upper[i]);
-      }
-      std::vector<Vec3> centres;
-      std::vector<Mat3X> J;
-      robot.sphere_centres(q, &centres, &J);
-      for (size_t s = 0; s < centres.size(); ++s) {
-        check(std::abs(centres[s].z()) < 1e-9 && J[s].row(2).norm() < 1e-9, yaml_where,
-              "workspace_dim 2 but sphere " + std::to_string(s) + " leaves the z = 0 plane");
-      }
+// A planar robot (workspace_dim 2) must keep its spheres, and their motion (∂p_z/∂q = 0), in
+// z = 0: checked at q = 0 and at q_i = 0.3·(i + 1) clamped to the limits.
+void check_planar_spheres(const UrdfRobot& robot, const std::string& yaml_where) {
+  for (int trial = 0; trial < 2; ++trial) {
+    VecX q = VecX::Zero(robot.dof());
+    for (int i = 0; trial == 1 && i < robot.dof(); ++i) {
+      q[i] = std::clamp(0.3 * (i + 1), robot.limits().lower[i], robot.limits().upper[i]);
+    }
+    std::vector<Vec3> centres;
+    std::vector<Mat3X> J;
+    robot.sphere_centres(q, &centres, &J);
+    for (size_t s = 0; s < centres.size(); ++s) {
+      check(std::abs(centres[s].z()) < 1e-9 && J[s].row(2).norm() < 1e-9, yaml_where,
+            "workspace_dim 2 but sphere " + std::to_string(s) + " leaves the z = 0 plane");
     }
   }
+}
+
+}  // namespace
+
+UrdfRobot UrdfRobot::load(const std::string& urdf_path, const std::string& spheres_yaml_path) {
+  return parse(read_text(urdf_path, "URDF"), read_text(spheres_yaml_path, "sphere YAML"), urdf_path,
+               spheres_yaml_path);
+}
+
+UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spheres_yaml,
+                           const std::string& urdf_where, const std::string& yaml_where) {
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf_model(urdf_xml, urdf_where);
+  UrdfRobot robot;
+  robot.name_ = model->getName();
+  UrdfTree tree = walk_tree(*model, urdf_where);
+
+  const YAML::Node doc = load_sphere_yaml(spheres_yaml, yaml_where);
+  check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "spheres"}, yaml_where);
+  if (doc["name"]) robot.name_ = as_string(doc["name"], yaml_where + ": name");
+  if (doc["workspace_dim"]) {
+    const double wd = as_double(doc["workspace_dim"], yaml_where + ": workspace_dim");
+    check(wd == 2.0 || wd == 3.0, yaml_where + ": workspace_dim", "must be 2 or 3");
+    robot.workspace_dim_ = static_cast<int>(wd);
+  }
+  const BaseSpec base = parse_base(doc, yaml_where);
+  robot.base_type_ = base.type;
+  robot.base_dof_ = base.dof;
+
+  const std::vector<int> active = active_joints(doc, tree, urdf_where, yaml_where);
+  robot.dof_ = robot.base_dof_ + static_cast<int>(active.size());
+  assign_coordinates(active, robot.base_dof_, urdf_where, &tree);
+  robot.joint_names_ = base.names;
+  for (const int li : active) robot.joint_names_.push_back(tree.link_urdf_joint.at(li)->name);
+  robot.limits_ = joint_limits(base, active, robot.dof_, tree, urdf_where);
+  robot.links_ = std::move(tree.links);
+  robot.link_names_ = std::move(tree.link_names);
+
+  robot.spheres_ = parse_spheres(doc, robot, urdf_where, yaml_where);
+  if (robot.workspace_dim_ == 2) check_planar_spheres(robot, yaml_where);
   return robot;
 }
 

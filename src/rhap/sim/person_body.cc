@@ -122,95 +122,128 @@ Colour mixed(const Colour& a, const Colour& b, float t) {
   return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)};
 }
 
-Pose build(const RenderPerson& person, double leg_scale, double arm_scale, double knee_scale,
-           const BodyParams& bp) {
-  const Dims d;
-  Pose pose;
-  const uint16_t label = static_cast<uint16_t>(person.id + 1);
+constexpr Material::Pattern kPlain = Material::Pattern::kPlain;
+constexpr Material::Pattern kCloth = Material::Pattern::kCloth;
+
+// Collects one person's parts (label id + 1, soft wrapped lighting) in the body frame, keeping
+// the largest horizontal distance from the axis of the leg parts and of the arm parts.
+class PartCollector {
+ public:
   enum Group { kTrunk, kLeg, kArm };
-  auto add = [&](Shape s, const Colour& c, Group g = kTrunk,
-                 Material::Pattern pattern = Material::Pattern::kPlain) {
+  explicit PartCollector(uint16_t label) : label_(label) {}
+  void add(Shape s, const Colour& c, Group g = kTrunk, Material::Pattern pattern = kPlain) {
     Material m;
     m.albedo = c;
     m.pattern = pattern;
     m.wrap = 0.5f;
     const double r = extent_of(s).radial;
-    if (g == kLeg) pose.leg_extent = std::max(pose.leg_extent, r);
-    if (g == kArm) pose.arm_extent = std::max(pose.arm_extent, r);
-    pose.parts.push_back(Solid{std::move(s), m, label});
-  };
-  const auto kCloth = Material::Pattern::kCloth;
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  const double phi = person.gait_phase_rad;
-  const double hip_amp = bp.hip_amplitude_rad * leg_scale;
-  const double arm_amp = bp.arm_amplitude_rad * arm_scale;
-  const double knee_amp = bp.knee_flexion_rad * knee_scale;
+    if (g == kLeg) pose_.leg_extent = std::max(pose_.leg_extent, r);
+    if (g == kArm) pose_.arm_extent = std::max(pose_.arm_extent, r);
+    pose_.parts.push_back(Solid{std::move(s), m, label_});
+  }
+  Pose take() { return std::move(pose_); }
 
-  // Legs: hip flexion h = A·sin ψ, knee flexion in swing (hip moving forward, cos ψ > 0).
-  Vec3 ankle[2], knee[2], hip[2];
-  double lowest = INFINITY, hs[2], ks[2];
+ private:
+  uint16_t label_;
+  Pose pose_;
+};
+
+// Hip, knee and ankle of both legs (0 left, 1 right) before the body is lowered to the floor,
+// with each hip's flexion h and knee flexion k.
+struct LegJoints {
+  Vec3 hip[2], knee[2], ankle[2];
+  double hip_flexion[2], knee_flexion[2];
+  double lowest_ankle_z = INFINITY;
+};
+
+// Legs at gait phase φ: hip flexion h = A·sin ψ, knee flexion k = 0.04 + K·max(0, cos(ψ + 0.6))
+// in swing (ψ = φ for the left leg, φ + π for the right).
+LegJoints leg_joints(const Dims& d, double phi, double hip_amp, double knee_amp) {
+  LegJoints j;
   for (int s = 0; s < 2; ++s) {
     const double side = s == 0 ? 1.0 : -1.0;  // left, right
     const double psi = phi + (s == 0 ? 0.0 : M_PI);
     const double h = hip_amp * std::sin(psi);
     const double k = 0.04 + knee_amp * std::max(0.0, std::cos(psi + 0.6));
-    hs[s] = h, ks[s] = k;
-    hip[s] = Vec3(0.0, side * d.hip_y, d.hip_z);
-    knee[s] = hip[s] + d.thigh * Vec3(std::sin(h), 0.0, -std::cos(h));
-    ankle[s] = knee[s] + d.shin * Vec3(std::sin(h - k), 0.0, -std::cos(h - k));
-    lowest = std::min(lowest, ankle[s].z());
+    j.hip_flexion[s] = h, j.knee_flexion[s] = k;
+    j.hip[s] = Vec3(0.0, side * d.hip_y, d.hip_z);
+    j.knee[s] = j.hip[s] + d.thigh * Vec3(std::sin(h), 0.0, -std::cos(h));
+    j.ankle[s] = j.knee[s] + d.shin * Vec3(std::sin(h - k), 0.0, -std::cos(h - k));
+    j.lowest_ankle_z = std::min(j.lowest_ankle_z, j.ankle[s].z());
   }
-  const double drop = d.ankle_z - lowest;  // the lower foot stands on the floor (≤ 0)
-  const Vec3 down(0.0, 0.0, drop);
+  return j;
+}
+
+// Thighs, shins, calves and shoes of both legs, lowered by `down`.
+void add_legs(const Dims& d, const LegJoints& j, const RenderPerson& person, const Vec3& down,
+              PartCollector* parts) {
+  const auto kLeg = PartCollector::kLeg;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const Colour sole = scaled(person.shoes, 0.6f);
   for (int s = 0; s < 2; ++s) {
-    const Vec3 thigh_dir = (knee[s] - hip[s]).normalized();
-    const Vec3 shin_dir = (ankle[s] - knee[s]).normalized();
-    add(Ellipsoid{0.5 * (hip[s] + knee[s]) + down + Vec3(0.0, 0.0, 0.02), along(thigh_dir),
-                  d.thigh_semi},
-        person.trousers, kLeg, kCloth);
-    add(Capsule{knee[s] + down, ankle[s] + down, d.shin_r}, person.trousers, kLeg, kCloth);
-    add(Ellipsoid{knee[s] + down + 0.3 * d.shin * shin_dir -
-                      0.012 * Vec3(std::cos(hs[s] - ks[s]), 0.0, std::sin(hs[s] - ks[s])),
-                  along(shin_dir), d.calf_semi},
-        person.trousers, kLeg, kCloth);
+    const Vec3 thigh_dir = (j.knee[s] - j.hip[s]).normalized();
+    const Vec3 shin_dir = (j.ankle[s] - j.knee[s]).normalized();
+    const double shin_angle = j.hip_flexion[s] - j.knee_flexion[s];
+    parts->add(Ellipsoid{0.5 * (j.hip[s] + j.knee[s]) + down + Vec3(0.0, 0.0, 0.02),
+                         along(thigh_dir), d.thigh_semi},
+               person.trousers, kLeg, kCloth);
+    parts->add(Capsule{j.knee[s] + down, j.ankle[s] + down, d.shin_r}, person.trousers, kLeg,
+               kCloth);
+    parts->add(Ellipsoid{j.knee[s] + down + 0.3 * d.shin * shin_dir -
+                             0.012 * Vec3(std::cos(shin_angle), 0.0, std::sin(shin_angle)),
+                         along(shin_dir), d.calf_semi},
+               person.trousers, kLeg, kCloth);
     // Shoe: a flat sole on the floor (the foot stays flat) and a rounded upper.
-    const Vec3 a = ankle[s] + down;
+    const Vec3 a = j.ankle[s] + down;
     const double sole_z = a.z() - d.ankle_z;
     OrientedBox sole_box;
     sole_box.centre_m = Vec3(a.x() + d.shoe_forward, a.y(), sole_z + d.sole_half.z());
     sole_box.half_extents_m = d.sole_half;
-    add(sole_box, sole, kLeg);
-    add(Ellipsoid{Vec3(a.x() + d.shoe_forward - 0.005, a.y(), sole_z + d.shoe_semi.z() + 0.004), I,
+    parts->add(sole_box, sole, kLeg);
+    parts->add(
+        Ellipsoid{Vec3(a.x() + d.shoe_forward - 0.005, a.y(), sole_z + d.shoe_semi.z() + 0.004), I,
                   d.shoe_semi},
         person.shoes, kLeg);
   }
+}
 
-  // Trunk: hips, belt, waist, chest, shoulders; collar, neck, head with face and hair.
-  add(Ellipsoid{d.hips_c + down, I, d.hips_semi}, person.trousers, kTrunk, kCloth);
-  add(Ellipsoid{d.belt_c + down, I, d.belt_semi}, rgb255(45, 32, 24));
-  add(Ellipsoid{d.waist_c + down, I, d.waist_semi}, person.shirt, kTrunk, kCloth);
-  add(Ellipsoid{d.chest_c + down, I, d.chest_semi}, person.shirt, kTrunk, kCloth);
+// The trunk from the hips to the neck: hips, belt, waist, chest, sloping shoulders, deltoids,
+// collar and neck, lowered by `down`.
+void add_trunk(const Dims& d, const RenderPerson& person, const Vec3& down, PartCollector* parts) {
+  const auto kTrunk = PartCollector::kTrunk;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  parts->add(Ellipsoid{d.hips_c + down, I, d.hips_semi}, person.trousers, kTrunk, kCloth);
+  parts->add(Ellipsoid{d.belt_c + down, I, d.belt_semi}, rgb255(45, 32, 24));
+  parts->add(Ellipsoid{d.waist_c + down, I, d.waist_semi}, person.shirt, kTrunk, kCloth);
+  parts->add(Ellipsoid{d.chest_c + down, I, d.chest_semi}, person.shirt, kTrunk, kCloth);
   for (double side : {1.0, -1.0})  // from the base of the neck, sloping down to the shoulder
-    add(Capsule{Vec3(0.0, 0.0, d.shoulder_z + 0.035) + down,
+    parts->add(
+        Capsule{Vec3(0.0, 0.0, d.shoulder_z + 0.035) + down,
                 Vec3(0.0, side * d.shoulder_half, d.shoulder_z - 0.005) + down, d.shoulder_r},
         person.shirt, kTrunk, kCloth);
   for (double side : {1.0, -1.0})
-    add(Capsule{Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down,
-                Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down, d.deltoid_r},
-        person.shirt, kTrunk, kCloth);
-  add(Ellipsoid{d.collar_c + down, I, d.collar_semi},
-      mixed(person.shirt, rgb255(235, 235, 230), 0.35f));
-  add(Capsule{Vec3(d.neck_x, 0.0, d.neck_z0) + down, Vec3(d.neck_x, 0.0, d.neck_z1) + down,
-              d.neck_r},
-      scaled(person.skin, 0.93f));
-  add(Ellipsoid{d.head_c + down, I, d.head_semi}, person.skin);
-  add(Ellipsoid{d.jaw_c + down, I, d.jaw_semi}, person.skin);
-  add(Ellipsoid{d.hair_c + down, I, d.hair_semi}, person.hair, kTrunk, kCloth);
-  add(Ellipsoid{d.back_hair_c + down, I, d.back_hair_semi}, person.hair, kTrunk, kCloth);
+    parts->add(Capsule{Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down,
+                       Vec3(0.0, side * d.deltoid_y, d.shoulder_z - 0.02) + down, d.deltoid_r},
+               person.shirt, kTrunk, kCloth);
+  parts->add(Ellipsoid{d.collar_c + down, I, d.collar_semi},
+             mixed(person.shirt, rgb255(235, 235, 230), 0.35f));
+  parts->add(Capsule{Vec3(d.neck_x, 0.0, d.neck_z0) + down, Vec3(d.neck_x, 0.0, d.neck_z1) + down,
+                     d.neck_r},
+             scaled(person.skin, 0.93f));
+}
+
+// The head: skull, jaw, hair (crown, back, optionally long), then the facial features sunk half
+// their depth into the head ellipsoid's surface (eyes, brows, ears, nose, mouth).
+void add_head(const Dims& d, const RenderPerson& person, const Vec3& down, PartCollector* parts) {
+  const auto kTrunk = PartCollector::kTrunk;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  parts->add(Ellipsoid{d.head_c + down, I, d.head_semi}, person.skin);
+  parts->add(Ellipsoid{d.jaw_c + down, I, d.jaw_semi}, person.skin);
+  parts->add(Ellipsoid{d.hair_c + down, I, d.hair_semi}, person.hair, kTrunk, kCloth);
+  parts->add(Ellipsoid{d.back_hair_c + down, I, d.back_hair_semi}, person.hair, kTrunk, kCloth);
   if (person.long_hair)  // down the back of the head to the shoulders, framing the face
-    add(Ellipsoid{d.long_hair_c + down, I, d.long_hair_semi}, person.hair, kTrunk, kCloth);
-  // Features sit on the head ellipsoid's surface, sunk half their depth.
+    parts->add(Ellipsoid{d.long_hair_c + down, I, d.long_hair_semi}, person.hair, kTrunk, kCloth);
+  // The point of the head ellipsoid's front surface at (y, z).
   auto on_face = [&](double y, double z) {
     const Vec3 q = Vec3(0.0, y, z) - d.head_c;
     const double f =
@@ -220,18 +253,28 @@ Pose build(const RenderPerson& person, double leg_scale, double arm_scale, doubl
   const Colour eye = rgb255(38, 28, 26), brow = scaled(person.hair, 0.8f);
   const Colour lips = mixed(person.skin, rgb255(120, 50, 50), 0.45f);
   for (double side : {1.0, -1.0}) {
-    add(Ellipsoid{on_face(side * d.eye_y, d.eye_z) - Vec3(0.006, 0.0, 0.0) + down, I, d.eye_semi},
+    parts->add(
+        Ellipsoid{on_face(side * d.eye_y, d.eye_z) - Vec3(0.006, 0.0, 0.0) + down, I, d.eye_semi},
         eye);
-    add(Ellipsoid{on_face(side * d.eye_y, d.brow_z) - Vec3(0.004, 0.0, 0.0) + down, I, d.brow_semi},
+    parts->add(
+        Ellipsoid{on_face(side * d.eye_y, d.brow_z) - Vec3(0.004, 0.0, 0.0) + down, I, d.brow_semi},
         brow);
-    add(Ellipsoid{Vec3(d.head_c.x() - 0.01, side * d.head_semi.y(), d.head_c.z() - 0.01) + down, I,
+    parts->add(
+        Ellipsoid{Vec3(d.head_c.x() - 0.01, side * d.head_semi.y(), d.head_c.z() - 0.01) + down, I,
                   d.ear_semi},
         scaled(person.skin, 0.92f));
   }
-  add(Ellipsoid{d.nose_c + down, I, d.nose_semi}, person.skin);
-  add(Ellipsoid{on_face(0.0, d.mouth_c.z()) - Vec3(0.005, 0.0, 0.0) + down, I, d.mouth_semi}, lips);
+  parts->add(Ellipsoid{d.nose_c + down, I, d.nose_semi}, person.skin);
+  parts->add(Ellipsoid{on_face(0.0, d.mouth_c.z()) - Vec3(0.005, 0.0, 0.0) + down, I, d.mouth_semi},
+             lips);
+}
 
-  // Arms swing opposite to the leg of their side; the elbow flexes more in the forward swing.
+// Arms swing opposite to the leg of their side (shoulder angle a = −A·sin ψ); the elbow flexes
+// more in the forward swing, e = rest + swing·max(0, sin(−ψ)). Upper arm, forearm and hand.
+void add_arms(const Dims& d, const RenderPerson& person, double arm_amp, double arm_scale,
+              const Vec3& down, PartCollector* parts) {
+  const auto kArm = PartCollector::kArm;
+  const double phi = person.gait_phase_rad;
   for (int s = 0; s < 2; ++s) {
     const double side = s == 0 ? 1.0 : -1.0;
     const double psi = phi + (s == 0 ? 0.0 : M_PI);
@@ -246,13 +289,32 @@ Pose build(const RenderPerson& person, double leg_scale, double arm_scale, doubl
     const Vec3 u2 = Vec3(std::sin(a + e), side * std::sin(ab2), -std::cos(a + e)).normalized();
     const Vec3 wrist = elbow + d.forearm * u2;
     const Vec3 hand = wrist + (d.hand_semi.z() - 0.01) * u2;
-    add(Capsule{shoulder + down, elbow + down, d.arm_r}, person.shirt, kArm, kCloth);
-    add(Capsule{elbow + down, wrist + down, d.forearm_r},
-        person.long_sleeves ? person.shirt : person.skin, kArm,
-        person.long_sleeves ? kCloth : Material::Pattern::kPlain);
-    add(Ellipsoid{hand + down, along(u2, Vec3(0.0, side, 0.0)), d.hand_semi}, person.skin, kArm);
+    parts->add(Capsule{shoulder + down, elbow + down, d.arm_r}, person.shirt, kArm, kCloth);
+    parts->add(Capsule{elbow + down, wrist + down, d.forearm_r},
+               person.long_sleeves ? person.shirt : person.skin, kArm,
+               person.long_sleeves ? kCloth : kPlain);
+    parts->add(Ellipsoid{hand + down, along(u2, Vec3(0.0, side, 0.0)), d.hand_semi}, person.skin,
+               kArm);
   }
-  return pose;
+}
+
+// The unscaled body in the body frame with swing amplitudes scaled by leg_scale, arm_scale and
+// knee_scale; the lower foot stands on the floor.
+Pose build(const RenderPerson& person, double leg_scale, double arm_scale, double knee_scale,
+           const BodyParams& bp) {
+  const Dims d;
+  PartCollector parts(static_cast<uint16_t>(person.id + 1));
+  const double hip_amp = bp.hip_amplitude_rad * leg_scale;
+  const double arm_amp = bp.arm_amplitude_rad * arm_scale;
+  const double knee_amp = bp.knee_flexion_rad * knee_scale;
+  const LegJoints legs = leg_joints(d, person.gait_phase_rad, hip_amp, knee_amp);
+  const double drop = d.ankle_z - legs.lowest_ankle_z;  // the lower foot on the floor (≤ 0)
+  const Vec3 down(0.0, 0.0, drop);
+  add_legs(d, legs, person, down, &parts);
+  add_trunk(d, person, down, &parts);
+  add_head(d, person, down, &parts);
+  add_arms(d, person, arm_amp, arm_scale, down, &parts);
+  return parts.take();
 }
 
 Vec3 to_map(const Vec3& p_body, double scale, const Eigen::Matrix3d& R, const Vec3& origin) {

@@ -489,6 +489,296 @@ void check_pose(const Isometry3& T) {
         "render", "map_T_camera's rotation must be orthonormal with determinant +1");
 }
 
+// ---------------------------------------------------------------- the frame's scene
+
+// The solids of every person, person by person, in the order given.
+std::vector<Solid> people_solids_of(const std::vector<RenderPerson>& people,
+                                    const BodyParams& body_params) {
+  std::vector<Solid> people_solids;
+  for (const RenderPerson& person : people) {
+    std::vector<Solid> body = person_body(person, body_params);
+    people_solids.insert(people_solids.end(), body.begin(), body.end());
+  }
+  return people_solids;
+}
+
+// What culling needs of the camera: intrinsics, the map → optical transform and the near plane.
+struct CullView {
+  const PinholeIntrinsics& K;
+  Isometry3 cam_T_map;
+  double near;
+};
+
+// Adds `shape` (solid i or a piece of it) as a primitive, with its screen rectangle in `rects`,
+// when its bounding box is in view; a piece takes its normals from the whole box `whole`.
+void add_prim(const Shape& shape, int i, const Prim* whole, const CullView& view, Scene* sc,
+              std::vector<Rect>* rects) {
+  const Isometry3& cam_T_map = view.cam_T_map;
+  const Obb box = bounding_box(shape);
+  const Obb box_cam{cam_T_map * box.c, cam_T_map.linear() * box.R, box.h};
+  Rect r;
+  double z_min;
+  if (!project_box(box_cam, view.K, view.near, &r, &z_min)) return;
+  Prim p = make_prim(shape, i, cam_T_map);
+  if (whole) p.normal_o = whole->normal_o, p.normal_half = whole->normal_half;
+  p.label = sc->solid(i).label;
+  p.material = &sc->solid(i).material;
+  p.z_min = z_min;
+  sc->prims.push_back(p);
+  rects->push_back(r);
+}
+
+// Adds solid i. Long boxes (walls) are cut into pieces of at most kPieceM along their long sides,
+// so that each piece's screen rectangle and nearest depth are tight (the union is the same solid;
+// normals come from the whole box, so the cuts leave no trace).
+void add_solid(int i, const CullView& view, Scene* sc, std::vector<Rect>* rects) {
+  const Shape& shape = sc->solid(i).shape;
+  const auto* box = std::get_if<OrientedBox>(&shape);
+  constexpr double kPieceM = 1.5;
+  int n[3] = {1, 1, 1};
+  if (box)
+    for (int a = 0; a < 3; ++a)
+      n[a] = std::clamp(static_cast<int>(std::ceil(2.0 * box->half_extents_m[a] / kPieceM)), 1, 32);
+  if (n[0] * n[1] * n[2] == 1) {
+    add_prim(shape, i, nullptr, view, sc, rects);
+    return;
+  }
+  const Prim whole = make_prim(shape, i, view.cam_T_map);
+  for (int a = 0; a < n[0]; ++a)
+    for (int b = 0; b < n[1]; ++b)
+      for (int c = 0; c < n[2]; ++c) {
+        OrientedBox piece = *box;
+        const int idx[3] = {a, b, c};
+        Vec3 offset;
+        for (int k = 0; k < 3; ++k) {
+          piece.half_extents_m[k] = box->half_extents_m[k] / n[k];
+          offset[k] = -box->half_extents_m[k] + (2 * idx[k] + 1) * piece.half_extents_m[k];
+        }
+        piece.centre_m = box->centre_m + box->map_R_box * offset;
+        add_prim(piece, i, &whole, view, sc, rects);
+      }
+}
+
+// Bins the primitives into the n_tiles tiles their rectangles overlap (CSR tile_start /
+// tile_items), each tile's list ordered by nearest depth z_min.
+void bin_into_tiles(const std::vector<Rect>& rects, int n_tiles, Scene* sc) {
+  const int T = sc->tile_px;
+  std::vector<int> order(sc->prims.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return sc->prims[a].z_min < sc->prims[b].z_min; });
+  std::vector<int> count(n_tiles + 1, 0);
+  for (int i : order)
+    for (int ty = rects[i].v0 / T; ty <= rects[i].v1 / T; ++ty)
+      for (int tx = rects[i].u0 / T; tx <= rects[i].u1 / T; ++tx) ++count[ty * sc->tiles_x + tx];
+  sc->tile_start.assign(n_tiles + 1, 0);
+  for (int k = 0; k < n_tiles; ++k) sc->tile_start[k + 1] = sc->tile_start[k] + count[k];
+  sc->tile_items.resize(sc->tile_start[n_tiles]);
+  std::vector<int> fill(sc->tile_start.begin(), sc->tile_start.end() - 1);
+  for (int i : order)
+    for (int ty = rects[i].v0 / T; ty <= rects[i].v1 / T; ++ty)
+      for (int tx = rects[i].u0 / T; tx <= rects[i].u1 / T; ++tx)
+        sc->tile_items[fill[ty * sc->tiles_x + tx]++] = i;
+}
+
+// The scene seen from map_T_camera: the floor plane in the optical frame, and the solids culled
+// and binned into tiles of tile_px.
+Scene build_scene(const RenderWorld& world, const std::vector<Solid>& people_solids,
+                  const PinholeIntrinsics& K, const Isometry3& map_T_camera,
+                  const RenderParams& params) {
+  Scene sc;
+  sc.world = &world;
+  sc.people_solids = &people_solids;
+  sc.map_T_cam = map_T_camera;
+  // Floor z = floor_z in the optical frame: n·x = floor_h with n = Rᵀ e_z (seen from above).
+  sc.floor_n = map_T_camera.linear().transpose() * Vec3::UnitZ();
+  sc.floor_h = world.floor_z_m - map_T_camera.translation().z();
+  sc.floor = world.floor && sc.floor_h < 0.0;
+
+  const int T = params.tile_px;
+  sc.tile_px = T;
+  sc.tiles_x = (K.width + T - 1) / T;
+  const int tiles_y = (K.height + T - 1) / T;
+  const CullView view{K, map_T_camera.inverse(Eigen::Isometry), params.near_m};
+  const int n_solids = static_cast<int>(world.solids.size() + people_solids.size());
+  std::vector<Rect> rects;
+  for (int i = 0; i < n_solids; ++i) add_solid(i, view, &sc, &rects);
+  bin_into_tiles(rects, sc.tiles_x * tiles_y, &sc);
+  return sc;
+}
+
+// ---------------------------------------------------------------- the pixel passes
+
+// A frame of K's size stamped stamp_s: depth NaN (no return), labels 0, colours to be written.
+perception::RgbdFrame empty_frame(const PinholeIntrinsics& K, const Isometry3& map_T_camera,
+                                  double stamp_s) {
+  perception::RgbdFrame frame;
+  frame.rgb_stamp_s = frame.depth_stamp_s = stamp_s;
+  frame.intrinsics = K;
+  frame.map_T_camera = map_T_camera;
+  frame.rgb = perception::RgbImage(K.width, K.height);
+  frame.depth_m =
+      perception::DepthImage(K.width, K.height, std::numeric_limits<float>::quiet_NaN());
+  frame.truth_instances = perception::LabelImage(K.width, K.height, 0);
+  return frame;
+}
+
+// Per-pixel scratch of the primary pass: exact depth z, cos of incidence, the solid hit.
+struct PixelBuffers {
+  float* z_exact;
+  float* cos_inc;
+  int* prim_of;
+};
+
+// Scratch for n pixels, kept between calls of a thread (fresh pages cost more than the work).
+// (OpenMP workers see their own thread_local objects: only pointers go into the loops.)
+PixelBuffers pixel_scratch(size_t n) {
+  thread_local std::vector<float> z_buffer, cos_buffer;
+  thread_local std::vector<int> prim_buffer;
+  z_buffer.resize(n);
+  cos_buffer.resize(n);
+  prim_buffer.resize(n);
+  return {z_buffer.data(), cos_buffer.data(), prim_buffer.data()};
+}
+
+// What shading a pixel needs: the scene, camera rays, the key light and the RGB writer.
+struct PixelShader {
+  const Scene& sc;
+  const RgbParams& rp;
+  const PinholeIntrinsics& K;
+  double near;
+  Vec3 light_cam;  // towards the key light, in the optical frame
+  double inv_fx, inv_fy;
+  float sigma_rgb;
+  uint64_t frame_key;
+  uint8_t* rgb_out;  // the frame's rgb data, 3 bytes per pixel
+
+  // Ray t·d through image point (u, v); d_z = 1, so t is the depth.
+  Vec3 ray(double u, double v) const { return Vec3((u - K.cx) * inv_fx, (v - K.cy) * inv_fy, 1.0); }
+  // Writes colour c of pixel i as 0–255 levels plus its colour noise (σ = sigma_rgb).
+  void put_rgb(size_t i, const Shaded& c) const {
+    const float x[3] = {c.r, c.g, c.b};
+    const uint64_t h = sigma_rgb > 0.f ? key(frame_key, i, 1) : 0;
+    for (int ch = 0; ch < 3; ++ch) {
+      float y = 255.0f * x[ch] + 0.5f;
+      if (sigma_rgb > 0.f) y += sigma_rgb * colour_noise(h, ch);
+      rgb_out[3 * i + ch] = static_cast<uint8_t>(std::clamp(y, 0.0f, 255.0f));
+    }
+  }
+};
+
+// One ray per pixel centre, tile by tile: the colour, the truth label, and into `buf` the exact
+// depth, cos of incidence and solid hit (also the depth image itself when exact_depth).
+void trace_pixels(const PixelShader& px, bool exact_depth, const PixelBuffers& buf,
+                  perception::RgbdFrame* frame) {
+  const Scene& sc = px.sc;
+  const int W = px.K.width, H = px.K.height, T = sc.tile_px;
+  const int n_tiles = static_cast<int>(sc.tile_start.size()) - 1;
+  float* const z_exact = buf.z_exact;
+  float* const cos_inc = buf.cos_inc;
+  int* const prim_of = buf.prim_of;
+  float* const depth_out = frame->depth_m.data.data();
+  uint16_t* const labels_out = frame->truth_instances.data.data();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int tile = 0; tile < n_tiles; ++tile) {
+    const int tx = tile % sc.tiles_x, ty = tile / sc.tiles_x;
+    for (int v = ty * T; v < std::min(H, (ty + 1) * T); ++v)
+      for (int u = tx * T; u < std::min(W, (tx + 1) * T); ++u) {
+        const Vec3 d = px.ray(u + 0.5, v + 0.5);
+        const Hit hit = trace(sc, tile, d, px.near);
+        const size_t i = static_cast<size_t>(v) * W + u;
+        double ci;
+        px.put_rgb(i, shade(sc, px.rp, px.K, d, hit, px.light_cam, &ci));
+        const float z = std::isfinite(hit.t) ? static_cast<float>(hit.t)
+                                             : std::numeric_limits<float>::quiet_NaN();
+        z_exact[i] = z;
+        if (exact_depth) depth_out[i] = z;
+        cos_inc[i] = static_cast<float>(ci);
+        prim_of[i] = hit.prim >= 0 ? sc.prims[hit.prim].solid : hit.prim;  // solid, for AA
+        labels_out[i] = hit.prim >= 0 ? sc.prims[hit.prim].label : 0;
+      }
+  }
+}
+
+// Silhouette pixels (a 4-neighbour sees another solid, not just another piece of the same
+// wall): the mean colour of 4 sub-pixel rays.
+void antialias_silhouettes(const PixelShader& px, const int* prim_of) {
+  const Scene& sc = px.sc;
+  const int W = px.K.width, H = px.K.height, T = sc.tile_px;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const size_t i = static_cast<size_t>(v) * W + u;
+      const int me = prim_of[i];
+      const bool edge = (u > 0 && prim_of[i - 1] != me) || (u + 1 < W && prim_of[i + 1] != me) ||
+                        (v > 0 && prim_of[i - W] != me) || (v + 1 < H && prim_of[i + W] != me);
+      if (!edge) continue;
+      const int tile = (v / T) * sc.tiles_x + u / T;
+      Shaded c{0.f, 0.f, 0.f};
+      for (int s = 0; s < 4; ++s) {
+        const Vec3 d = px.ray(u + 0.25 + 0.5 * (s & 1), v + 0.25 + 0.5 * (s >> 1));
+        double ci;
+        const Shaded sh = shade(sc, px.rp, px.K, d, trace(sc, tile, d, px.near), px.light_cam, &ci);
+        c.r += 0.25f * sh.r, c.g += 0.25f * sh.g, c.b += 0.25f * sh.b;
+      }
+      px.put_rgb(i, c);
+    }
+}
+
+// σ_z(z, θ) = a + b·(z − z₀)² + c·θ²/(√z·(π/2 − θ)²) for cos θ = cos_theta (the grazing term only
+// from 8° on: below, it is < 1e-6 m).
+double depth_sigma_m(const DepthNoiseParams& dp, double z, double cos_theta) {
+  const double dz = z - dp.sigma_offset_m;
+  double sigma = dp.sigma_base_m + dp.sigma_quadratic_per_m * dz * dz;
+  if (dp.sigma_angle_m > 0.0 && cos_theta < 0.99) {
+    const double theta = acos_01(cos_theta);
+    const double graze = M_PI / 2 - theta;
+    sigma += dp.sigma_angle_m * theta * theta / (std::sqrt(z) * std::max(graze * graze, 1e-6));
+  }
+  return sigma;
+}
+
+// The depth sensor model over the exact depths into depth_out (left NaN for no return): outside
+// the range or the incidence limit, at depth edges and at random none; else z + σ_z·n, then
+// optionally disparity quantisation.
+void apply_depth_noise(const DepthNoiseParams& dp, const PixelBuffers& buf, int W, int H,
+                       uint64_t frame_key, float* depth_out) {
+  const float* const z_exact = buf.z_exact;
+  const float* const cos_inc = buf.cos_inc;
+  const double fb = dp.disparity_focal_px * dp.disparity_baseline_m;
+  const double cos_max_incidence = std::cos(dp.max_incidence_rad);
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const size_t i = static_cast<size_t>(v) * W + u;
+      const double z = z_exact[i];
+      if (!std::isfinite(z)) continue;
+      if (z < dp.min_range_m || z > dp.max_range_m) continue;
+      const double cos_theta = std::clamp(static_cast<double>(cos_inc[i]), 0.0, 1.0);
+      if (cos_theta < cos_max_incidence) continue;
+      // An edge: a 4-neighbour without a return or with a depth step (NaN compares false).
+      const float jump = static_cast<float>(dp.edge_jump_m), zf = static_cast<float>(z);
+      auto smooth = [&](size_t j) { return std::abs(z_exact[j] - zf) <= jump; };
+      const bool edge = (u > 0 && !smooth(i - 1)) || (u + 1 < W && !smooth(i + 1)) ||
+                        (v > 0 && !smooth(i - W)) || (v + 1 < H && !smooth(i + W));
+      const uint64_t h = key(frame_key, i, 5);
+      const double u_edge = static_cast<double>(h >> 32) * 0x1.0p-32;
+      const double u_random = static_cast<double>(h & 0xffffffffull) * 0x1.0p-32;
+      if (edge && u_edge < dp.edge_dropout_probability) continue;
+      if (u_random < dp.random_dropout_probability) continue;
+      double zn = z + depth_sigma_m(dp, z, cos_theta) * normal12(key(frame_key, i, 4));
+      if (dp.quantise && zn > 0.0) {
+        const double disp =
+            static_cast<double>(static_cast<int64_t>(fb / zn / dp.disparity_step_px + 0.5)) *
+            dp.disparity_step_px;
+        if (!(disp > 0.0)) continue;
+        zn = fb / disp;
+      }
+      if (zn < dp.min_range_m || zn > dp.max_range_m) continue;
+      depth_out[i] = static_cast<float>(zn);
+    }
+}
+
 }  // namespace
 
 void DepthNoiseParams::validate() const {
@@ -543,218 +833,30 @@ perception::RgbdFrame render(const RenderWorld& world, const std::vector<RenderP
   check(std::isfinite(stamp_s), "render", "stamp_s must be finite");
   params.validate();
   world.validate();
-  std::vector<Solid> people_solids;
-  for (const RenderPerson& person : people) {
-    std::vector<Solid> body = person_body(person, params.body);
-    people_solids.insert(people_solids.end(), body.begin(), body.end());
-  }
+  const std::vector<Solid> people_solids = people_solids_of(people, params.body);
+  const Scene sc = build_scene(world, people_solids, K, map_T_camera, params);
 
-  const int W = K.width, H = K.height;
-  const double near = params.near_m;
-  Scene sc;
-  sc.world = &world;
-  sc.people_solids = &people_solids;
-  sc.map_T_cam = map_T_camera;
-  const Isometry3 cam_T_map = map_T_camera.inverse(Eigen::Isometry);
-  // Floor z = floor_z in the optical frame: n·x = floor_h with n = Rᵀ e_z (seen from above).
-  sc.floor_n = map_T_camera.linear().transpose() * Vec3::UnitZ();
-  sc.floor_h = world.floor_z_m - map_T_camera.translation().z();
-  sc.floor = world.floor && sc.floor_h < 0.0;
-
-  // Cull and bin the solids into tiles, each tile's list ordered by nearest depth.
-  const int T = params.tile_px;
-  sc.tile_px = T;
-  sc.tiles_x = (W + T - 1) / T;
-  const int tiles_y = (H + T - 1) / T;
-  const int n_tiles = sc.tiles_x * tiles_y;
-  const int n_solids = static_cast<int>(world.solids.size() + people_solids.size());
-  std::vector<Rect> rects;
-  auto add_prim = [&](const Shape& shape, int i, const Prim* whole) {
-    const Obb box = bounding_box(shape);
-    const Obb box_cam{cam_T_map * box.c, cam_T_map.linear() * box.R, box.h};
-    Rect r;
-    double z_min;
-    if (!project_box(box_cam, K, near, &r, &z_min)) return;
-    Prim p = make_prim(shape, i, cam_T_map);
-    if (whole) p.normal_o = whole->normal_o, p.normal_half = whole->normal_half;
-    p.label = sc.solid(i).label;
-    p.material = &sc.solid(i).material;
-    p.z_min = z_min;
-    sc.prims.push_back(p);
-    rects.push_back(r);
-  };
-  for (int i = 0; i < n_solids; ++i) {
-    const Shape& shape = sc.solid(i).shape;
-    const auto* box = std::get_if<OrientedBox>(&shape);
-    // Long boxes (walls) are cut into pieces of at most kPieceM along their long sides, so that
-    // each piece's screen rectangle and nearest depth are tight (the union is the same solid;
-    // normals come from the whole box, so the cuts leave no trace).
-    constexpr double kPieceM = 1.5;
-    int n[3] = {1, 1, 1};
-    if (box)
-      for (int a = 0; a < 3; ++a)
-        n[a] =
-            std::clamp(static_cast<int>(std::ceil(2.0 * box->half_extents_m[a] / kPieceM)), 1, 32);
-    if (n[0] * n[1] * n[2] == 1) {
-      add_prim(shape, i, nullptr);
-      continue;
-    }
-    const Prim whole = make_prim(shape, i, cam_T_map);
-    for (int a = 0; a < n[0]; ++a)
-      for (int b = 0; b < n[1]; ++b)
-        for (int c = 0; c < n[2]; ++c) {
-          OrientedBox piece = *box;
-          const int idx[3] = {a, b, c};
-          Vec3 offset;
-          for (int k = 0; k < 3; ++k) {
-            piece.half_extents_m[k] = box->half_extents_m[k] / n[k];
-            offset[k] = -box->half_extents_m[k] + (2 * idx[k] + 1) * piece.half_extents_m[k];
-          }
-          piece.centre_m = box->centre_m + box->map_R_box * offset;
-          add_prim(piece, i, &whole);
-        }
-  }
-  std::vector<int> order(sc.prims.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return sc.prims[a].z_min < sc.prims[b].z_min; });
-  std::vector<int> count(n_tiles + 1, 0);
-  for (int i : order)
-    for (int ty = rects[i].v0 / T; ty <= rects[i].v1 / T; ++ty)
-      for (int tx = rects[i].u0 / T; tx <= rects[i].u1 / T; ++tx) ++count[ty * sc.tiles_x + tx];
-  sc.tile_start.assign(n_tiles + 1, 0);
-  for (int k = 0; k < n_tiles; ++k) sc.tile_start[k + 1] = sc.tile_start[k] + count[k];
-  sc.tile_items.resize(sc.tile_start[n_tiles]);
-  std::vector<int> fill(sc.tile_start.begin(), sc.tile_start.end() - 1);
-  for (int i : order)
-    for (int ty = rects[i].v0 / T; ty <= rects[i].v1 / T; ++ty)
-      for (int tx = rects[i].u0 / T; tx <= rects[i].u1 / T; ++tx)
-        sc.tile_items[fill[ty * sc.tiles_x + tx]++] = i;
-
-  perception::RgbdFrame frame;
-  frame.rgb_stamp_s = frame.depth_stamp_s = stamp_s;
-  frame.intrinsics = K;
-  frame.map_T_camera = map_T_camera;
-  frame.rgb = perception::RgbImage(W, H);
-  frame.depth_m = perception::DepthImage(W, H, std::numeric_limits<float>::quiet_NaN());
-  frame.truth_instances = perception::LabelImage(W, H, 0);
-  const size_t N = static_cast<size_t>(W) * H;
-  // Per-pixel scratch, kept between calls of a thread (fresh pages cost more than the work).
-  // (OpenMP workers see their own thread_local objects: only pointers go into the loops.)
-  thread_local std::vector<float> z_buffer, cos_buffer;
-  thread_local std::vector<int> prim_buffer;
-  z_buffer.resize(N);
-  cos_buffer.resize(N);
-  prim_buffer.resize(N);
-  float* const z_exact = z_buffer.data();
-  float* const cos_inc = cos_buffer.data();
-  int* const prim_of = prim_buffer.data();
+  perception::RgbdFrame frame = empty_frame(K, map_T_camera, stamp_s);
+  const PixelBuffers buf = pixel_scratch(static_cast<size_t>(K.width) * K.height);
   const RgbParams& rp = params.rgb;
-  const Vec3 light_cam = map_T_camera.linear().transpose() * rp.key_light_direction.normalized();
-  const double inv_fx = 1.0 / K.fx, inv_fy = 1.0 / K.fy;
-  auto ray = [&](double u, double v) {
-    return Vec3((u - K.cx) * inv_fx, (v - K.cy) * inv_fy, 1.0);
-  };
-  const float sigma_rgb = static_cast<float>(rp.noise_sigma);
   const uint64_t frame_key = mix(seed ^ 0x5851f42d4c957f2dull);
-  auto put_rgb = [&](size_t i, const Shaded& c) {
-    const float x[3] = {c.r, c.g, c.b};
-    const uint64_t h = sigma_rgb > 0.f ? key(frame_key, i, 1) : 0;
-    for (int ch = 0; ch < 3; ++ch) {
-      float y = 255.0f * x[ch] + 0.5f;
-      if (sigma_rgb > 0.f) y += sigma_rgb * colour_noise(h, ch);
-      frame.rgb.data[3 * i + ch] = static_cast<uint8_t>(std::clamp(y, 0.0f, 255.0f));
-    }
-  };
+  const PixelShader px{
+      .sc = sc,
+      .rp = rp,
+      .K = K,
+      .near = params.near_m,
+      .light_cam = map_T_camera.linear().transpose() * rp.key_light_direction.normalized(),
+      .inv_fx = 1.0 / K.fx,
+      .inv_fy = 1.0 / K.fy,
+      .sigma_rgb = static_cast<float>(rp.noise_sigma),
+      .frame_key = frame_key,
+      .rgb_out = frame.rgb.data.data()};
   const bool exact_depth = !params.depth.enabled;
-  float* const depth_out = frame.depth_m.data.data();
-  uint16_t* const labels_out = frame.truth_instances.data.data();
-
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int tile = 0; tile < n_tiles; ++tile) {
-    const int tx = tile % sc.tiles_x, ty = tile / sc.tiles_x;
-    for (int v = ty * T; v < std::min(H, (ty + 1) * T); ++v)
-      for (int u = tx * T; u < std::min(W, (tx + 1) * T); ++u) {
-        const Vec3 d = ray(u + 0.5, v + 0.5);
-        const Hit hit = trace(sc, tile, d, near);
-        const size_t i = static_cast<size_t>(v) * W + u;
-        double ci;
-        put_rgb(i, shade(sc, rp, K, d, hit, light_cam, &ci));
-        const float z = std::isfinite(hit.t) ? static_cast<float>(hit.t)
-                                             : std::numeric_limits<float>::quiet_NaN();
-        z_exact[i] = z;
-        if (exact_depth) depth_out[i] = z;
-        cos_inc[i] = static_cast<float>(ci);
-        prim_of[i] = hit.prim >= 0 ? sc.prims[hit.prim].solid : hit.prim;  // solid, for AA
-        labels_out[i] = hit.prim >= 0 ? sc.prims[hit.prim].label : 0;
-      }
+  trace_pixels(px, exact_depth, buf, &frame);
+  if (rp.antialias) antialias_silhouettes(px, buf.prim_of);
+  if (!exact_depth) {
+    apply_depth_noise(params.depth, buf, K.width, K.height, frame_key, frame.depth_m.data.data());
   }
-
-  // Silhouette pixels (a 4-neighbour sees another solid, not just another piece of the same
-  // wall): the mean of 4 sub-pixel rays.
-  if (rp.antialias) {
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int v = 0; v < H; ++v)
-      for (int u = 0; u < W; ++u) {
-        const size_t i = static_cast<size_t>(v) * W + u;
-        const int me = prim_of[i];
-        const bool edge = (u > 0 && prim_of[i - 1] != me) || (u + 1 < W && prim_of[i + 1] != me) ||
-                          (v > 0 && prim_of[i - W] != me) || (v + 1 < H && prim_of[i + W] != me);
-        if (!edge) continue;
-        const int tile = (v / T) * sc.tiles_x + u / T;
-        Shaded c{0.f, 0.f, 0.f};
-        for (int s = 0; s < 4; ++s) {
-          const Vec3 d = ray(u + 0.25 + 0.5 * (s & 1), v + 0.25 + 0.5 * (s >> 1));
-          double ci;
-          const Shaded sh = shade(sc, rp, K, d, trace(sc, tile, d, near), light_cam, &ci);
-          c.r += 0.25f * sh.r, c.g += 0.25f * sh.g, c.b += 0.25f * sh.b;
-        }
-        put_rgb(i, c);
-      }
-  }
-  if (exact_depth) return frame;
-
-  // Depth: exact, or the sensor model.
-  const DepthNoiseParams& dp = params.depth;
-  const double fb = dp.disparity_focal_px * dp.disparity_baseline_m;
-  const double cos_max_incidence = std::cos(dp.max_incidence_rad);
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) {
-      const size_t i = static_cast<size_t>(v) * W + u;
-      const double z = z_exact[i];
-      if (!std::isfinite(z)) continue;
-      if (z < dp.min_range_m || z > dp.max_range_m) continue;
-      const double cos_theta = std::clamp(static_cast<double>(cos_inc[i]), 0.0, 1.0);
-      if (cos_theta < cos_max_incidence) continue;
-      // An edge: a 4-neighbour without a return or with a depth step (NaN compares false).
-      const float jump = static_cast<float>(dp.edge_jump_m), zf = static_cast<float>(z);
-      auto smooth = [&](size_t j) { return std::abs(z_exact[j] - zf) <= jump; };
-      const bool edge = (u > 0 && !smooth(i - 1)) || (u + 1 < W && !smooth(i + 1)) ||
-                        (v > 0 && !smooth(i - W)) || (v + 1 < H && !smooth(i + W));
-      const uint64_t h = key(frame_key, i, 5);
-      const double u_edge = static_cast<double>(h >> 32) * 0x1.0p-32;
-      const double u_random = static_cast<double>(h & 0xffffffffull) * 0x1.0p-32;
-      if (edge && u_edge < dp.edge_dropout_probability) continue;
-      if (u_random < dp.random_dropout_probability) continue;
-      const double dz = z - dp.sigma_offset_m;
-      double sigma = dp.sigma_base_m + dp.sigma_quadratic_per_m * dz * dz;
-      if (dp.sigma_angle_m > 0.0 && cos_theta < 0.99) {  // (below 8° the term is < 1e-6 m)
-        const double theta = acos_01(cos_theta);
-        const double graze = M_PI / 2 - theta;
-        sigma += dp.sigma_angle_m * theta * theta / (std::sqrt(z) * std::max(graze * graze, 1e-6));
-      }
-      double zn = z + sigma * normal12(key(frame_key, i, 4));
-      if (dp.quantise && zn > 0.0) {
-        const double disp =
-            static_cast<double>(static_cast<int64_t>(fb / zn / dp.disparity_step_px + 0.5)) *
-            dp.disparity_step_px;
-        if (!(disp > 0.0)) continue;
-        zn = fb / disp;
-      }
-      if (zn < dp.min_range_m || zn > dp.max_range_m) continue;
-      frame.depth_m.data[i] = static_cast<float>(zn);
-    }
   return frame;
 }
 
