@@ -1,13 +1,14 @@
 # One library, one folder per module under rhap/ (see DESIGN.md). New .cc files are picked up.
 file(GLOB_RECURSE RHAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rhap/*.cc)
 find_package(urdfdom REQUIRED)  # robot/urdf_robot.cc
+find_package(PNG REQUIRED)      # io/image_codec.cc (instead of OpenCV's codecs: ~120 libraries)
 add_library(rhap ${RHAP_SOURCES})
 add_library(rhap::rhap ALIAS rhap)
 target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rhap PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                            PRIVATE $<BUILD_INTERFACE:rhap_options> yaml-cpp opencv_core
-                                   opencv_imgproc opencv_imgcodecs opencv_dnn opencv_objdetect
+                                   opencv_imgproc opencv_dnn opencv_objdetect PNG::PNG
                                    urdfdom::urdfdom_model)
 # Where `make models` writes the converted dnn segmentation models (perception/dnn_segmenter.h);
 # $RHAP_MODEL_DIR overrides it at run time.
@@ -21,10 +22,11 @@ set_target_properties(rhap PROPERTIES EXPORT_NAME rhap POSITION_INDEPENDENT_CODE
 
 install(TARGETS rhap EXPORT rhapTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Installed headers use only the exported dependencies (Eigen, OpenMP, nlohmann_json); the three
+# Installed headers use only the exported dependencies (Eigen, OpenMP, nlohmann_json); the four
 # that show OpenCV or yaml-cpp types are the library's and the CLI's own helpers, not installed.
 install(DIRECTORY rhap/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rhap FILES_MATCHING PATTERN "*.h"
-        PATTERN "yaml_util.h" EXCLUDE PATTERN "scene_yaml.h" EXCLUDE PATTERN "heatmap.h" EXCLUDE)
+        PATTERN "yaml_util.h" EXCLUDE PATTERN "scene_yaml.h" EXCLUDE PATTERN "heatmap.h" EXCLUDE
+        PATTERN "image_codec.h" EXCLUDE)
 # The five experiments and the scenes they stand in (scenarios refer to ../scenes/).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/scenarios ${PROJECT_SOURCE_DIR}/examples/scenes
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rhap)

@@ -7,7 +7,9 @@ file(GLOB_RECURSE RHAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 file(GLOB RHAP_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
 add_executable(rhap_tests ${RHAP_TEST_SOURCES} ${RHAP_TEST_SUPPORT})
 target_include_directories(rhap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(rhap_tests PRIVATE rhap rhap_baselines rhap_options GTest::gtest_main Ceres::ceres)
+# OpenCV's image codecs only here, for the photos the segmenter tests read (support/image_file.h).
+target_link_libraries(rhap_tests PRIVATE rhap rhap_baselines rhap_options GTest::gtest_main Ceres::ceres
+                                         opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(rhap_tests PRIVATE RHAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               RHAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(rhap_tests DISCOVERY_TIMEOUT 60)

@@ -44,7 +44,7 @@ done
 for bad in "--time 0" "--time -5" "--time nan"; do
   expect 2 "time" -- "$rhap" plan --scene "$scene" $bad
 done
-# A PNG map whose header promises 100000 × 100000 pixels (beyond OpenCV's limit) is bad input.
+# A PNG map whose header promises 100000 × 100000 pixels (beyond the 2^30 read) is bad input.
 /usr/bin/python3 - "$dir" <<'PY'
 import struct, sys, zlib
 def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
@@ -53,7 +53,7 @@ png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + chunk(b'IDAT', zlib.compress
 open(sys.argv[1] + '/huge.png', 'wb').write(png)
 open(sys.argv[1] + '/huge_map.yaml', 'w').write('image: huge.png\nresolution: 0.1\norigin: [0, 0, 0]\n')
 PY
-expect 2 "huge.png: OpenCV refused the map image" -- "$rhap" field "$dir/huge_map.yaml" --png "$dir/h.png"
+expect 2 "huge.png: cannot decode the PNG: the PNG header promises 100000 x 100000 pixels" -- "$rhap" field "$dir/huge_map.yaml" --png "$dir/h.png"
 # A one-line track file cannot cover a goal map: the error names the file.
 printf 't_s,id,x_m,y_m\n0,1,1,1\n' >"$dir/one.csv"
 expect 2 "one.csv: goal discovery" -- "$rhap" predict eval --dataset "$dir/one.csv"

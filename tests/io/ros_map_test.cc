@@ -252,7 +252,7 @@ TEST_F(RosMapTest, SixteenBitPgmIsBigEndian) {
   EXPECT_EQ(read_pgm(path("w.pgm")).samples, (std::vector<uint16_t>{0xFF00, 1, 0x8000, 0xFFFF}));
 }
 
-TEST_F(RosMapTest, PngThroughOpenCv) {
+TEST_F(RosMapTest, PngMaps) {
   // Grey PNG, same pixels as kRows.
   std::vector<int> grey;
   for (const auto& r : kRows) grey.insert(grey.end(), r.begin(), r.end());
@@ -273,7 +273,8 @@ TEST_F(RosMapTest, PngThroughOpenCv) {
   EXPECT_EQ(unk_at(c, 0, 2), 1);
   // Not decodable.
   write_file(path("x.png"), "not a png");
-  expect_error([&] { read_ros_map(yaml("x.png")); }, {path("x.png"), "decode"});
+  expect_error([&] { read_ros_map(yaml("x.png")); },
+               {path("x.png"), "not a PNG file", "PGM (P5/P2) or PNG"});
 }
 
 TEST_F(RosMapTest, RawMode) {

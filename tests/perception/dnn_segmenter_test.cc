@@ -16,9 +16,9 @@
 
 #include "rhap/core/error.h"
 #include "rhap/perception/depth_gate.h"
-#include "rhap/perception/image_file.h"
 #include "support/dnn_models.h"
 #include "support/error_text.h"
+#include "support/image_file.h"
 
 namespace rhap::perception {
 namespace {

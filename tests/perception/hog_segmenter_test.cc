@@ -9,7 +9,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/perception/depth_gate.h"
-#include "rhap/perception/image_file.h"
+#include "support/image_file.h"
 
 namespace rhap::perception {
 namespace {

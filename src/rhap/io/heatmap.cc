@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "rhap/core/error.h"
@@ -135,16 +134,6 @@ HeatmapCanvas render_distance_heatmap(const grid::Grid<float, 2>& sdf_m,
                 cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   return canvas;
-}
-
-void write_png(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot write PNG: " + e.what());
-  }
-  check(ok, path, "cannot write PNG (does the folder exist and is it writable?)");
 }
 
 }  // namespace rhap::io

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rhap/grid/grid.h"
+#include "rhap/io/image_codec.h"  // write_png
 
 namespace rhap::io {
 
@@ -38,6 +39,5 @@ HeatmapCanvas render_distance_heatmap(const grid::Grid<float, 2>& sdf_m,
                                       const HeatmapOptions& options = {});
 
 // Writes a PNG; throws rhap::Error naming the path if OpenCV cannot write it.
-void write_png(const std::string& path, const cv::Mat& image);
 
 }  // namespace rhap::io

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "rhap/core/error.h"
+#include "rhap/io/image_codec.h"
 
 namespace rhap::io {
 namespace {
@@ -31,25 +31,9 @@ double number(const std::string& s, const std::string& where, const char* column
   return v;
 }
 
-void write_png(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  check(ok, path, "cannot write the PNG");
-}
-
-cv::Mat read_png(const std::string& path, int depth, int channels) {
-  check(std::filesystem::is_regular_file(path), path, "no such file");
-  cv::Mat m;
-  try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot be decoded: " + e.what());
-  }
-  check(!m.empty(), path, "cannot be decoded as an image");
+// A PNG of the expected depth and channels (rhap::Error naming the file otherwise).
+cv::Mat read_checked_png(const std::string& path, int depth, int channels) {
+  const cv::Mat m = read_png(path);
   check(m.depth() == depth && m.channels() == channels, path,
         std::string("must be a ") + (depth == CV_8U ? "8" : "16") + "-bit " +
             (channels == 3 ? "colour" : "single-channel") + " PNG");
@@ -171,8 +155,8 @@ RgbdRecord RgbdSequenceReader::read(int i) const {
   const Row& r = rows_[i];
   RgbdRecord out;
   perception::RgbdFrame& f = out.frame;
-  const cv::Mat bgr = read_png(folder_ + "/" + r.rgb, CV_8U, 3);
-  const cv::Mat mm = read_png(folder_ + "/" + r.depth, CV_16U, 1);
+  const cv::Mat bgr = read_checked_png(folder_ + "/" + r.rgb, CV_8U, 3);
+  const cv::Mat mm = read_checked_png(folder_ + "/" + r.depth, CV_16U, 1);
   const int w = bgr.cols, h = bgr.rows;
   check(mm.cols == w && mm.rows == h, folder_ + "/" + r.depth,
         "is " + std::to_string(mm.cols) + " x " + std::to_string(mm.rows) + ", its RGB image " +
@@ -192,7 +176,7 @@ RgbdRecord RgbdSequenceReader::read(int i) const {
       f.depth_m.at(u, v) = d == 0 ? NAN : static_cast<float>(d / 1000.0);
     }
   if (!r.labels.empty()) {
-    const cv::Mat l = read_png(folder_ + "/" + r.labels, CV_16U, 1);
+    const cv::Mat l = read_checked_png(folder_ + "/" + r.labels, CV_16U, 1);
     check(l.cols == w && l.rows == h, folder_ + "/" + r.labels,
           "differs in size from its RGB image");
     f.truth_instances = perception::LabelImage(w, h);

@@ -8,12 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "rhap/core/error.h"
 #include "rhap/core/memory_limit.h"
+#include "rhap/io/image_codec.h"
 
 namespace rhap::io {
 
@@ -113,19 +112,15 @@ std::string lower(std::string s) {
   return s;
 }
 
-GrayImage read_with_opencv(const std::string& path) {
+// A PNG map image (8- or 16-bit, grey or colour, with or without alpha).
+GrayImage read_png_map(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": map image not found");
   cv::Mat m;
   try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {  // e.g. a header promising more pixels than OpenCV allows
-    throw Error(path + ": OpenCV refused the map image (" + e.err +
-                "; it reads at most 2^30 pixels, CV_IO_MAX_IMAGE_PIXELS)");
-  }
-  if (m.empty()) {
-    throw Error(path + ": OpenCV could not decode the map image; use PGM (P5/P2) or an image " +
-                "format OpenCV reads (PNG, BMP, ...)");
+    m = read_png(path);
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + "; map images are PGM (P5/P2) or PNG");
   }
   if (m.dims != 2 || (m.depth() != CV_8U && m.depth() != CV_16U)) {
     throw Error(path + ": map image must be 8- or 16-bit unsigned (got OpenCV depth " +
@@ -374,8 +369,7 @@ void fill_map_grids(const GrayImage& img, const std::string& yaml_path,
 }  // namespace
 
 GrayImage read_gray_image(const std::string& path) {
-  return lower(fs::path(path).extension().string()) == ".pgm" ? read_pgm(path)
-                                                              : read_with_opencv(path);
+  return lower(fs::path(path).extension().string()) == ".pgm" ? read_pgm(path) : read_png_map(path);
 }
 
 GrayImage read_pgm(const std::string& path) {

@@ -64,8 +64,9 @@ struct GrayImage {
 // above maxval, or a truncated pixel block (saying expected vs actual).
 GrayImage read_pgm(const std::string& path);
 
-// Reads a grey image: PGM by rhap (read_pgm), anything else through OpenCV (8- or 16-bit; colour
-// averaged over its channels, alpha ignored). Throws rhap::Error naming the file.
+// Reads a grey image: a .pgm file by read_pgm, anything else as a PNG (io/image_codec.h; 8- or
+// 16-bit; colour averaged over its channels, alpha ignored). Throws rhap::Error naming the file
+// (other formats: "map images are PGM (P5/P2) or PNG").
 GrayImage read_gray_image(const std::string& path);
 
 // Writes an 8-bit binary PGM (P5, maxval 255); samples above 255 are an error.

@@ -1,4 +1,4 @@
-#include "rhap/perception/image_file.h"
+#include "support/image_file.h"
 
 #include <filesystem>
 #include <opencv2/core.hpp>

@@ -1,6 +1,6 @@
 #pragma once
-// Reading photos (JPEG, PNG, … — whatever OpenCV's imgcodecs decodes) into rhap's RGB image, so
-// that callers and tests need not include OpenCV. Decoded B, G, R is reordered to R, G, B.
+// Tests: reading photos (JPEG, PNG, … — whatever OpenCV's imgcodecs decodes) into rhap's RGB image,
+// so that callers and tests need not include OpenCV. Decoded B, G, R is reordered to R, G, B.
 #include <string>
 
 #include "rhap/perception/image.h"
