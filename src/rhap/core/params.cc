@@ -39,6 +39,17 @@ int64_t parse_param_int64(const std::string& text, const std::string& where) {
   return static_cast<int64_t>(v);
 }
 
+uint64_t parse_param_uint64(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  // strtoull would read "-1" as 2⁶⁴ − 1: only digits are taken.
+  const bool digits = !text.empty() && text.front() >= '0' && text.front() <= '9';
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  check(digits && end && *end == '\0' && errno != ERANGE, where,
+        "'" + text + "' is not an integer >= 0");
+  return static_cast<uint64_t>(v);
+}
+
 float parse_param_float(const std::string& text, const std::string& where) {
   const double v = parse_param_number(text, where);
   check(!std::isfinite(v) || std::abs(v) <= std::numeric_limits<float>::max(), where,
@@ -71,6 +82,40 @@ std::vector<double> parse_param_list(const std::string& text, const std::string&
 
 namespace {
 
+// The items of "[a, b, …]", trimmed ("[]" and "[ ]" have none); rhap::Error naming `where`
+// unless the brackets are there and no item is empty.
+std::vector<std::string> list_items(const std::string& text, const std::string& where,
+                                    const char* what) {
+  const std::string refused = "'" + text + "' is not a list of " + what + " [a, b, …]";
+  check(text.size() >= 2 && text.front() == '[' && text.back() == ']', where, refused);
+  std::vector<std::string> out;
+  std::stringstream in(text.substr(1, text.size() - 2));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (item.empty() && out.empty() && in.eof()) break;  // "[ ]"
+    check(!item.empty(), where, refused);
+    out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> parse_param_int_list(const std::string& text, const std::string& where) {
+  std::vector<int> out;
+  for (const std::string& item : list_items(text, where, "integers"))
+    out.push_back(parse_param_int(item, where));
+  return out;
+}
+
+std::vector<std::string> parse_param_name_list(const std::string& text, const std::string& where) {
+  return list_items(text, where, "names");
+}
+
+namespace {
+
 template <class T>
 std::string shortest(T v) {
   if (std::isnan(v)) return "nan";
@@ -88,6 +133,18 @@ std::string format_param_number(float v) { return shortest(v); }
 std::string format_param_list(const std::vector<double>& v) {
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_param_number(v[i]);
+  return s + "]";
+}
+
+std::string format_param_list(const std::vector<int>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+std::string format_param_name_list(const std::vector<std::string>& names) {
+  std::string s = "[";
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
   return s + "]";
 }
 

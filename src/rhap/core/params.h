@@ -7,6 +7,8 @@
 // and that one list gives: the defaults as a tree (to_tree; io/params_yaml.h writes it as YAML
 // with each field's comment, `rhap config defaults`), and reading a tree onto a struct
 // (from_tree) with every unknown key refused, naming where it was and what is allowed.
+// Fields: double, float, int, int64_t, uint64_t, bool, std::string, std::vector<double> and
+// std::vector<int> ([a, b]); v.choice an enum by its names, v.choices a list of them ([a, b]).
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -38,8 +40,15 @@ int parse_param_int(const std::string& text, const std::string& where);
 int64_t parse_param_int64(const std::string& text, const std::string& where);
 float parse_param_float(const std::string& text, const std::string& where);
 bool parse_param_bool(const std::string& text, const std::string& where);
+uint64_t parse_param_uint64(const std::string& text, const std::string& where);
 std::vector<double> parse_param_list(const std::string& text, const std::string& where);
 std::string format_param_list(const std::vector<double>& v);
+// "[4, 8, 12]" ↔ integers (each as parse_param_int).
+std::vector<int> parse_param_int_list(const std::string& text, const std::string& where);
+std::string format_param_list(const std::vector<int>& v);
+// "[rhap, cvm]" ↔ names (each non-empty; a choice's from() decides which are known).
+std::vector<std::string> parse_param_name_list(const std::string& text, const std::string& where);
+std::string format_param_name_list(const std::vector<std::string>& names);
 // The shortest text that reads back as exactly v ("0.85", "1.5707963267948966", "inf").
 std::string format_param_number(double v);
 std::string format_param_number(float v);
@@ -57,6 +66,9 @@ class ParamWriter {
   void field(const char* key, int64_t& v, const char* doc = "") {
     add(key, std::to_string(v), doc);
   }
+  void field(const char* key, uint64_t& v, const char* doc = "") {
+    add(key, std::to_string(v), doc);
+  }
   void field(const char* key, bool& v, const char* doc = "") {
     add(key, v ? "true" : "false", doc);
   }
@@ -64,10 +76,20 @@ class ParamWriter {
   void field(const char* key, std::vector<double>& v, const char* doc = "") {
     add(key, format_param_list(v), doc);
   }
+  void field(const char* key, std::vector<int>& v, const char* doc = "") {
+    add(key, format_param_list(v), doc);
+  }
   // An enum with its names: to(E) gives a name, from(name) parses one (throwing on others).
   template <class E, class To, class From>
   void choice(const char* key, E& v, To to, From /*from*/, const char* doc = "") {
     add(key, to(v), doc);
+  }
+  // A list of such enum values, written [a, b].
+  template <class E, class To, class From>
+  void choices(const char* key, std::vector<E>& v, To to, From /*from*/, const char* doc = "") {
+    std::vector<std::string> names;
+    for (const E& e : v) names.emplace_back(to(e));
+    add(key, format_param_name_list(names), doc);
   }
   template <class P>
   void group(const char* key, P& p, const char* doc = "") {
@@ -100,6 +122,9 @@ class ParamReader {
   void field(const char* key, int64_t& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_int64(e->value, at(key));
   }
+  void field(const char* key, uint64_t& v, const char* = "") {
+    if (const auto* e = scalar(key)) v = parse_param_uint64(e->value, at(key));
+  }
   void field(const char* key, bool& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_bool(e->value, at(key));
   }
@@ -109,15 +134,21 @@ class ParamReader {
   void field(const char* key, std::vector<double>& v, const char* = "") {
     if (const auto* e = scalar(key)) v = parse_param_list(e->value, at(key));
   }
+  void field(const char* key, std::vector<int>& v, const char* = "") {
+    if (const auto* e = scalar(key)) v = parse_param_int_list(e->value, at(key));
+  }
   template <class E, class To, class From>
   void choice(const char* key, E& v, To, From from, const char* = "") {
-    if (const auto* e = scalar(key)) {
-      try {
-        v = from(e->value);
-      } catch (const Error& err) {
-        throw Error(at(key) + ": " + err.what());
-      }
-    }
+    if (const auto* e = scalar(key)) v = parse_choice(key, e->value, from);
+  }
+  template <class E, class To, class From>
+  void choices(const char* key, std::vector<E>& v, To, From from, const char* = "") {
+    const auto* e = scalar(key);
+    if (!e) return;
+    std::vector<E> out;
+    for (const std::string& name : parse_param_name_list(e->value, at(key)))
+      out.push_back(parse_choice(key, name, from));
+    v = std::move(out);
   }
   template <class P>
   void group(const char* key, P& p, const char* = "") {
@@ -140,6 +171,14 @@ class ParamReader {
     return e;
   }
   std::string at(const char* key) const { return where_ + "." + key; }
+  template <class From>
+  auto parse_choice(const char* key, const std::string& name, From from) const {
+    try {
+      return from(name);
+    } catch (const Error& err) {
+      throw Error(at(key) + ": " + err.what());
+    }
+  }
   const ParamTree& tree_;
   std::string where_;
   std::vector<std::string> allowed_;

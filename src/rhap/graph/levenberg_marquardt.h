@@ -70,6 +70,17 @@ struct GnParams {
   int max_iterations = 100;            // ≥ 1
   LinearSolverType linear_solver = LinearSolverType::kAuto;
 
+  template <class V>
+  void visit(V& v) {
+    v.field("relative_error_tol", relative_error_tol, "converged: (prev − new)/prev below this");
+    v.field("absolute_error_tol", absolute_error_tol, "converged: the cost below this (0: off)");
+    v.field("absolute_decrease_tol", absolute_decrease_tol,
+            "converged: prev − new below this (0: off)");
+    v.field("max_iterations", max_iterations, "linearisations (≥ 1)");
+    v.choice("linear_solver", linear_solver, to_string, parse_linear_solver,
+             "auto, banded, sparse or dense");
+  }
+
   // Throws rhap::Error naming the field unless tolerances are finite and ≥ 0 and
   // max_iterations ≥ 1.
   void validate() const;

@@ -9,6 +9,11 @@ namespace rhap::grid {
 
 struct ComponentFilterParams {
   int64_t min_voxels = 5;  // components with fewer voxels than this are removed
+
+  template <class V>
+  void visit(V& v) {
+    v.field("min_voxels", min_voxels, "components with fewer voxels are removed");
+  }
 };
 
 struct ComponentFilterReport {

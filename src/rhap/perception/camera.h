@@ -54,6 +54,14 @@ struct HeadCamera {
   double height_m = 0.98;      // camera height at lift 0
   double pan_rad = 0.0;        // head pan (left positive)
   double tilt_down_rad = 0.1;  // head tilt, looking down (people at ≥ 2.5 m fully in view)
+
+  template <class V>
+  void visit(V& v) {
+    v.field("forward_m", forward_m, "camera ahead of the base centre");
+    v.field("height_m", height_m, "camera height at lift 0");
+    v.field("pan_rad", pan_rad, "head pan (left positive)");
+    v.field("tilt_down_rad", tilt_down_rad, "head tilt, looking down");
+  }
 };
 Isometry3 hsr_head_camera_pose(const VecX& q, const HeadCamera& head = {});
 

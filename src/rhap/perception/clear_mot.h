@@ -22,6 +22,12 @@ struct MotObject {
 
 struct ClearMotParams {
   double match_threshold_m = 0.5;  // a hypothesis farther than this from the truth is no match
+
+  template <class V>
+  void visit(V& v) {
+    v.field("match_threshold_m", match_threshold_m,
+            "a hypothesis farther than this from the truth is no match");
+  }
 };
 
 struct ClearMotResult {

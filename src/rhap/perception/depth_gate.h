@@ -16,6 +16,13 @@ struct DepthGateParams {
   double band_m = 0.45;        // keep depths within ± this of the person's median depth
   double core_fraction = 0.5;  // the median is taken over the central fraction of the box (w and h)
   int min_core_pixels = 12;    // fewer valid core pixels than this: no depth, the box is dropped
+
+  template <class V>
+  void visit(V& v) {
+    v.field("band_m", band_m, "keep depths within ± this of the person's median depth");
+    v.field("core_fraction", core_fraction, "the median is over this central fraction of the box");
+    v.field("min_core_pixels", min_core_pixels, "fewer valid core pixels: the box is dropped");
+  }
   // Throws rhap::Error naming the field: band ≤ 0, core fraction outside (0, 1], count < 1.
   void validate(const std::string& where = "depth gate") const;
 };

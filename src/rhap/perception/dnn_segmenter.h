@@ -52,6 +52,17 @@ struct DnnSegmenterParams {
   int max_people = 20;            // at most this many people per frame (best scores first)
   double min_box_height_px = 16;  // smaller boxes (in frame pixels) are dropped
   DepthGateParams depth_gate;     // depth gating of each person's mask
+
+  template <class V>
+  void visit(V& v) {
+    v.field("model_dir", model_dir, "folder with centernet.pb and selfie.pb (empty: the default)");
+    v.field("score_threshold", score_threshold, "keep people scoring at least this");
+    v.field("nms_iou", nms_iou, "NMS: drop a box overlapping a better one by more than this");
+    v.field("mask_threshold", mask_threshold, "selfie probability from which a pixel is person");
+    v.field("max_people", max_people, "at most this many people per frame (best first)");
+    v.field("min_box_height_px", min_box_height_px, "smaller boxes are dropped");
+    v.group("depth_gate", depth_gate, "depth gating of each person's mask");
+  }
   // Throws rhap::Error naming the field for values outside their ranges.
   void validate(const std::string& where = "dnn segmenter") const;
 };

@@ -26,6 +26,18 @@ struct HogSegmenterParams {
   double nms_iou = 0.5;         // greedy NMS after grouping, as for dnn
   int max_people = 20;          // at most this many people per frame (best scores first)
   DepthGateParams depth_gate;   // depth gating of each person's box
+
+  template <class V>
+  void visit(V& v) {
+    v.field("score_threshold", score_threshold, "keep windows scoring at least this");
+    v.field("upscale", upscale, "the image is resized by this first");
+    v.field("window_stride_px", window_stride_px, "detection window step (a multiple of 8 px)");
+    v.field("pyramid_scale", pyramid_scale, "image pyramid step");
+    v.field("group_threshold", group_threshold, "clusters with fewer windows are dropped");
+    v.field("nms_iou", nms_iou, "greedy NMS after grouping");
+    v.field("max_people", max_people, "at most this many people per frame (best first)");
+    v.group("depth_gate", depth_gate, "depth gating of each person's box");
+  }
   // Throws rhap::Error naming the field for values outside their ranges.
   void validate(const std::string& where = "hog segmenter") const;
 };

@@ -49,6 +49,20 @@ struct PipelineParams {
   // (someone who stopped at one goal, the only other behind them); no robot factor (people like
   // the paper's participants do not step around the robot, docs/results.md).
   static PipelineParams hsr_among_people();
+
+  template <class V>
+  void visit(V& v) {
+    v.choice(
+        "mode", mode, [](PredictionMode m) { return to_string(m); }, parse_prediction_mode,
+        "none, cvm, rhap or true-future");
+    v.group("composite", composite, "the predicted composite fields");
+    v.group("predictor", predictor, "the GP predictor (rhap mode)");
+    v.group("tracks", tracks, "the person tracks");
+    v.field("observation_dt_s", observation_dt_s, "the predictor's observation spacing ...");
+    v.field("observation_steps", observation_steps, "... and length");
+    v.field("forget_after_s", forget_after_s, "a person not seen for this long is dropped");
+    v.group("planner", planner, "the receding-horizon planner");
+  }
   void validate() const;
 };
 

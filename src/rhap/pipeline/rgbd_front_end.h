@@ -23,6 +23,15 @@ struct FrontEndParams {
   // Mapping from the camera over a known scene of this geometry; floor returns reach ±5 cm at 4 m
   // (2σ of the depth noise), so points below 0.12 m count as floor.
   static FrontEndParams mapping(const grid::GridGeometry3& geometry);
+
+  // The map's geometry is left out (as in StaticMapParams::visit): the scene's, set by the user.
+  template <class V>
+  void visit(V& v) {
+    v.group("perception", perception, "person segmentation → positions → tracks");
+    v.field("map_from_camera", map_from_camera,
+            "integrate people-free depth into the static map (false: the given map stays)");
+    v.group("map", map, "the static map (its geometry aside)");
+  }
   void validate() const;
 };
 

@@ -54,6 +54,11 @@ class LvmPredictor : public ConstantVelocityBase {
 
 struct AtlasCvmParams {
   double v0_sigma = 1.5;  // std of the Gaussian window, in steps (ATLAS method_config_cvm.yaml)
+
+  template <class V>
+  void visit(V& v) {
+    v.field("v0_sigma", v0_sigma, "std of the Gaussian window, in steps");
+  }
 };
 
 class AtlasCvmPredictor : public ConstantVelocityBase {

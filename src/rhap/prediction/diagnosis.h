@@ -27,6 +27,15 @@ struct DiagnosisParams {
   double destination_radius_m = 2.5;  // a track ending this close to a goal went there
   double timing_tolerance = 0.3;      // relative error of the time to goal that counts as wrong
   double obstacle_clearance_m = 0.3;  // a true path this close to an obstacle is "obstacles"
+
+  template <class V>
+  void visit(V& v) {
+    v.field("destination_radius_m", destination_radius_m,
+            "a track ending this close to a goal went there");
+    v.field("timing_tolerance", timing_tolerance, "relative time-to-goal error that is wrong");
+    v.field("obstacle_clearance_m", obstacle_clearance_m,
+            "a true path this close to an obstacle: obstacles");
+  }
 };
 
 struct DiagnosisRow {

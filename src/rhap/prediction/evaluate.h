@@ -40,6 +40,19 @@ struct EvaluationParams {
   // Called after each scored problem with (problems done, problems in this shard) per method
   // pass; may be empty.
   std::function<void(const std::string& method, int64_t done, int64_t total)> progress;
+
+  // The context (goals and maps, data rather than settings) and the callbacks are left out.
+  template <class V>
+  void visit(V& v) {
+    v.field("horizons_s", horizons_s, "each a whole number of protocol steps");
+    v.field("windows_per_horizon", windows_per_horizon,
+            "true: a separate problem extraction per horizon (as ATLAS)");
+    v.field("predict_each_horizon", predict_each_horizon,
+            "true: predict once per horizon (false: score prefixes of the longest)");
+    v.field("shard_index", shard_index, "evaluate problems shard_index, + shard_count, …");
+    v.field("shard_count", shard_count, "");
+    v.group("forecast_scores", forecast_scores, "kADE / kFDE / NLL");
+  }
 };
 
 struct TrackSums {

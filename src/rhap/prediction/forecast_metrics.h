@@ -16,6 +16,13 @@ struct ForecastScoreParams {
   int k = 3;                          // hypotheses scored (most probable first)
   double nll_sigma0_m = 0.1;          // σ₀
   double nll_sigma_growth_mps = 0.2;  // γ
+
+  template <class V>
+  void visit(V& v) {
+    v.field("k", k, "hypotheses scored (most probable first)");
+    v.field("nll_sigma0_m", nll_sigma0_m, "σ₀ of the NLL's σ_k = σ₀ + γ·t_k");
+    v.field("nll_sigma_growth_mps", nll_sigma_growth_mps, "γ");
+  }
 };
 
 struct ForecastError {

@@ -22,6 +22,12 @@ namespace rhap::prediction {
 struct GeodesicParams {
   double cell_m = 0.1;        // grid cell edge
   double clearance_m = 0.15;  // a cell is walkable when the field there is at least this
+
+  template <class V>
+  void visit(V& v) {
+    v.field("cell_m", cell_m, "grid cell edge");
+    v.field("clearance_m", clearance_m, "a cell is walkable when the field there is at least this");
+  }
 };
 
 class GoalGeodesics {

@@ -25,6 +25,18 @@ struct GoalMapParams {
   double semantic_merge_radius_m = 0.75;  // a semantic goal this close to a discovered one merges
   double semantic_relative_weight = 1.0;  // weight of an unmerged semantic goal (see above)
 
+  template <class V>
+  void visit(V& v) {
+    v.field("cell_size_m", cell_size_m, "grid cell edge (GoalMap::covering)");
+    v.field("speed_threshold_mps", speed_threshold_mps, "v_thres: only slower samples are visits");
+    v.field("goal_fraction", goal_fraction, "a cell is a goal when n_i > this·N_max ...");
+    v.field("min_goal_visits", min_goal_visits, "... and n_i >= this");
+    v.field("semantic_merge_radius_m", semantic_merge_radius_m,
+            "a semantic goal this close to a discovered one merges");
+    v.field("semantic_relative_weight", semantic_relative_weight,
+            "weight of an unmerged semantic goal (× mean discovered weight)");
+  }
+
   // Throws rhap::Error naming `where` and the field.
   void validate(const std::string& where) const;
 };

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "rhap/core/error.h"
+#include "rhap/core/params.h"
 
 namespace rhap::prediction {
 namespace {
@@ -67,6 +68,69 @@ GridTrack fill_gaps(int id, const std::vector<Placed>& placed, const ProtocolPar
 }
 
 }  // namespace
+
+const char* to_string(Resampling r) {
+  switch (r) {
+    case Resampling::kAtlasBins:
+      return "bins";
+    case Resampling::kLinear:
+      return "linear";
+  }
+  return "unknown";
+}
+
+Resampling parse_resampling(const std::string& name) {
+  for (Resampling r : {Resampling::kAtlasBins, Resampling::kLinear})
+    if (name == to_string(r)) return r;
+  throw Error("resampling '" + name + "' is unknown; use bins or linear");
+}
+
+const char* to_string(Smoothing s) {
+  switch (s) {
+    case Smoothing::kNone:
+      return "none";
+    case Smoothing::kCentred:
+      return "centred";
+    case Smoothing::kCausal:
+      return "causal";
+  }
+  return "unknown";
+}
+
+Smoothing parse_smoothing(const std::string& name) {
+  for (Smoothing s : {Smoothing::kNone, Smoothing::kCentred, Smoothing::kCausal})
+    if (name == to_string(s)) return s;
+  throw Error("smoothing '" + name + "' is unknown; use none, centred or causal");
+}
+
+const char* to_string(Completeness c) {
+  switch (c) {
+    case Completeness::kWindow:
+      return "window";
+    case Completeness::kAgent:
+      return "agent";
+  }
+  return "unknown";
+}
+
+Completeness parse_completeness(const std::string& name) {
+  for (Completeness c : {Completeness::kWindow, Completeness::kAgent})
+    if (name == to_string(c)) return c;
+  throw Error("completeness '" + name + "' is unknown; use window or agent");
+}
+
+std::string format_grid_origin(double origin_s) {
+  return std::isnan(origin_s) ? "earliest" : format_param_number(origin_s);
+}
+
+double parse_grid_origin(const std::string& text) {
+  if (text == "earliest") return std::numeric_limits<double>::quiet_NaN();
+  try {
+    return parse_param_number(text, "grid origin");
+  } catch (const Error&) {
+    throw Error("'" + text + "' is not a time in seconds or earliest");
+  }
+}
 
 ProtocolParams ProtocolParams::atlas_causal() {
   ProtocolParams p;

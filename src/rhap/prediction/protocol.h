@@ -47,12 +47,18 @@ enum class Resampling {
   // max_gap_s apart).
   kLinear,
 };
+const char* to_string(Resampling r);
+// "bins" | "linear" (rhap::Error otherwise).
+Resampling parse_resampling(const std::string& name);
 
 enum class Smoothing {
   kNone,
   kCentred,  // ATLAS: moving average over the whole segment, first/last h samples raw
   kCausal,   // trailing moving average (past samples only), shorter windows at a segment start
 };
+const char* to_string(Smoothing s);
+// "none" | "centred" | "causal" (rhap::Error otherwise).
+Smoothing parse_smoothing(const std::string& name);
 
 // Which windows survive when someone in view is only partly observed or leaves early.
 enum class Completeness {
@@ -64,6 +70,14 @@ enum class Completeness {
   // before it is left out. More problems on data cut into short tracklets; not ATLAS-comparable.
   kAgent,
 };
+const char* to_string(Completeness c);
+// "window" | "agent" (rhap::Error otherwise).
+Completeness parse_completeness(const std::string& name);
+
+// ProtocolParams::grid_origin_s as text: the number, or "earliest" for NaN (the earliest sample);
+// parsing refuses anything else (rhap::Error).
+std::string format_grid_origin(double origin_s);
+double parse_grid_origin(const std::string& text);
 
 struct ProtocolParams {
   double step_s = 0.4;                             // protocol sample spacing (ATLAS: 2.5 Hz)
@@ -79,6 +93,29 @@ struct ProtocolParams {
   int stride_steps = 1;                             // a window starts every stride_steps steps
   int min_people = 1;  // windows with fewer evaluated people are dropped
   Completeness completeness = Completeness::kWindow;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("step_s", step_s, "protocol sample spacing (ATLAS: 2.5 Hz)");
+    v.choice(
+        "resampling", resampling, [](Resampling r) { return to_string(r); }, parse_resampling,
+        "bins (ATLAS) or linear: how raw samples reach the grid");
+    v.field("downsample", downsample, "bins only: keep only samples on the grid");
+    v.choice("grid_origin_s", grid_origin_s, format_grid_origin, parse_grid_origin,
+             "grid origin t₀, or earliest (the dataset's earliest sample)");
+    v.field("max_gap_s", max_gap_s, "gaps up to this long are filled linearly");
+    v.choice(
+        "smoothing", smoothing, [](Smoothing s) { return to_string(s); }, parse_smoothing,
+        "none, centred or causal, applied to every continuous segment");
+    v.field("smoothing_points", smoothing_points, "odd window length (1 = no smoothing)");
+    v.field("observation_steps", observation_steps, "observed samples per person");
+    v.field("horizon_steps", horizon_steps, "evaluated horizons, in steps");
+    v.field("stride_steps", stride_steps, "a window starts every stride_steps steps");
+    v.field("min_people", min_people, "windows with fewer evaluated people are dropped");
+    v.choice(
+        "completeness", completeness, [](Completeness c) { return to_string(c); },
+        parse_completeness, "window (ATLAS) or agent: who must be complete");
+  }
 
   // The README's protocol with whole-track centred smoothing (comparable to published numbers).
   static ProtocolParams atlas() { return {}; }

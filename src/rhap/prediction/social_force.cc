@@ -259,6 +259,61 @@ double kara_fe(const KaraParams& k, double D) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+const char* to_string(VelocityWindow w) {
+  switch (w) {
+    case VelocityWindow::kGaussian:
+      return "gaussian";
+    case VelocityWindow::kLinear:
+      return "linear";
+    case VelocityWindow::kLast:
+      return "last";
+  }
+  return "unknown";
+}
+
+VelocityWindow parse_velocity_window(const std::string& name) {
+  for (VelocityWindow w :
+       {VelocityWindow::kGaussian, VelocityWindow::kLinear, VelocityWindow::kLast})
+    if (name == to_string(w)) return w;
+  throw Error("velocity window '" + name + "' is unknown; use gaussian, linear or last");
+}
+
+const char* to_string(GoalSource g) {
+  switch (g) {
+    case GoalSource::kNone:
+      return "none";
+    case GoalSource::kExtrapolated:
+      return "extrapolated";
+    case GoalSource::kSceneGoals:
+      return "scene-goals";
+  }
+  return "unknown";
+}
+
+GoalSource parse_goal_source(const std::string& name) {
+  for (GoalSource g : {GoalSource::kNone, GoalSource::kExtrapolated, GoalSource::kSceneGoals})
+    if (name == to_string(g)) return g;
+  throw Error("goal source '" + name + "' is unknown; use none, extrapolated or scene-goals");
+}
+
+const char* to_string(PointObstacleChoice c) {
+  switch (c) {
+    case PointObstacleChoice::kNearestCentre:
+      return "nearest-centre";
+    case PointObstacleChoice::kNearestSurface:
+      return "nearest-surface";
+  }
+  return "unknown";
+}
+
+PointObstacleChoice parse_point_obstacle_choice(const std::string& name) {
+  for (PointObstacleChoice c :
+       {PointObstacleChoice::kNearestCentre, PointObstacleChoice::kNearestSurface})
+    if (name == to_string(c)) return c;
+  throw Error("point obstacle choice '" + name +
+              "' is unknown; use nearest-centre or nearest-surface");
+}
+
 std::vector<double> velocity_window_weights(VelocityWindow window, double sigma_steps, int n) {
   check(n >= 1, "velocity_window_weights", "n = " + std::to_string(n) + " must be >= 1");
   std::vector<double> w(static_cast<size_t>(n), 0.0);

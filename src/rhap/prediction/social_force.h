@@ -34,15 +34,24 @@ enum class VelocityWindow {
   kLinear,  // uniform mean of the n step velocities (ATLAS "linear", the paper's LVM)
   kLast,    // the last step only (ATLAS "constant", the paper's CVM)
 };
+const char* to_string(VelocityWindow w);
+// "gaussian" | "linear" | "last" (rhap::Error otherwise).
+VelocityWindow parse_velocity_window(const std::string& name);
 
 // Where the driving force points (see the file comment).
 enum class GoalSource { kNone, kExtrapolated, kSceneGoals };
+const char* to_string(GoalSource g);
+// "none" | "extrapolated" | "scene-goals" (rhap::Error otherwise).
+GoalSource parse_goal_source(const std::string& name);
 
 // Which circle is "the nearest point obstacle".
 enum class PointObstacleChoice {
   kNearestCentre,   // smallest ‖p − c‖ (ATLAS)
   kNearestSurface,  // smallest ‖p − c‖ − r
 };
+const char* to_string(PointObstacleChoice c);
+// "nearest-centre" | "nearest-surface" (rhap::Error otherwise).
+PointObstacleChoice parse_point_obstacle_choice(const std::string& name);
 
 // Parameters shared by the three models (ATLAS method_config_*.yaml `default` and `meta`).
 struct SocialForceCommon {
@@ -58,6 +67,30 @@ struct SocialForceCommon {
   int substeps = 1;               // Euler steps per output step (ATLAS: 1)
   int future_horizon_steps = 40;  // Zan/Kara: time-to-collision cap = this·dt (future_horizon)
   PointObstacleChoice point_obstacle_choice = PointObstacleChoice::kNearestCentre;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("mass_kg", mass_kg, "m");
+    v.field("relaxation_time_s", relaxation_time_s, "τ of the driving force m/τ·(v0 − v)");
+    v.field("person_radius_m", person_radius_m, "r_i (added to a circle's radius for contact)");
+    v.field("pair_radius_m", pair_radius_m, "r_ij, the contact distance between two people");
+    v.field("speed_cap_factor", speed_cap_factor, "‖v‖ ≤ factor·‖v0‖ after every step");
+    v.choice(
+        "v0_window", v0_window, [](VelocityWindow w) { return to_string(w); },
+        parse_velocity_window, "gaussian, linear or last (ATLAS v0_mode)");
+    v.field("v0_sigma_steps", v0_sigma_steps, "σ of the gaussian window, in steps");
+    v.choice(
+        "goal_source", goal_source, [](GoalSource g) { return to_string(g); }, parse_goal_source,
+        "none, extrapolated or scene-goals (ATLAS load_goal: none)");
+    v.field("goal_step", goal_step, "extrapolated: goal this many steps ahead");
+    v.field("substeps", substeps, "Euler steps per output step");
+    v.field("future_horizon_steps", future_horizon_steps,
+            "Zan/Kara: time-to-collision cap = this·dt");
+    v.choice(
+        "point_obstacle_choice", point_obstacle_choice,
+        [](PointObstacleChoice c) { return to_string(c); }, parse_point_obstacle_choice,
+        "nearest-centre (ATLAS) or nearest-surface");
+  }
 
   // Throws rhap::Error naming `where` and the offending field.
   void validate(const std::string& where) const;
@@ -84,6 +117,22 @@ struct SofParams {
   double point_obstacle_gain = 1.5;      // g for circles (ATLAS multiplies their social term)
   // (for circles r_o = r_i + radius measured from the centre; g = 1 for the field)
 
+  template <class V>
+  void visit(V& v) {
+    v.group("common", common, "shared by the three models");
+    v.field("K", K, "body (contact) force between people, N/m");
+    v.field("Ko", Ko, "body (contact) force from an obstacle, N/m");
+    v.field("a", a, "person–person social strength, N");
+    v.field("ao", ao, "obstacle social strength, N");
+    v.field("b", b, "person–person range, m");
+    v.field("bo", bo, "obstacle range, m");
+    v.field("anisotropy_lambda", anisotropy_lambda, "λ of w; 1 = isotropic");
+    v.field("anisotropy_front_heavy", anisotropy_front_heavy,
+            "true: Helbing's cos φ (the person ahead weighs most); false: ATLAS");
+    v.field("field_obstacle_radius_m", field_obstacle_radius_m, "r_o for the 2-D field");
+    v.field("point_obstacle_gain", point_obstacle_gain, "g for circles (× their social term)");
+  }
+
   static SofParams atlas_default();  // method_config_sof.yaml `default`
   static SofParams thor_tuned();     // `optimal: thor1` (THÖR Ex.1, the paper's "one obstacle")
   static SofParams thor3_tuned();    // `optimal: thor3`
@@ -109,6 +158,22 @@ struct ZanParams {
   double field_obstacle_radius_m = 0.5;  // r_o for the field (ATLAS: r_ij)
   double point_obstacle_gain = 2.0;      // circles' social term multiplier (ATLAS 2)
 
+  template <class V>
+  void visit(V& v) {
+    v.group("common", common, "shared by the three models");
+    v.field("K", K, "body force between people, N/m");
+    v.field("Ko", Ko, "body force from an obstacle, N/m");
+    v.field("a_z", a_z, "person–person strength, N·s/(m/s) (× ‖v‖/t)");
+    v.field("a_zo", a_zo, "obstacle strength, same unit");
+    v.field("b_z", b_z, "person–person range, m");
+    v.field("b_zo", b_zo, "obstacle range, m");
+    v.field("anisotropy_lambda", anisotropy_lambda, "λ of w, as for sof");
+    v.field("anisotropy_front_heavy", anisotropy_front_heavy, "as for sof (ATLAS: false)");
+    v.field("min_collision_time_s", min_collision_time_s, "lower clamp of t");
+    v.field("field_obstacle_radius_m", field_obstacle_radius_m, "r_o for the field");
+    v.field("point_obstacle_gain", point_obstacle_gain, "circles' social term multiplier");
+  }
+
   static ZanParams atlas_default();
   static ZanParams thor_tuned();   // `optimal: thor1`
   static ZanParams thor3_tuned();  // `optimal: thor3`
@@ -132,6 +197,23 @@ struct KaraParams {
   double field_obstacle_radius_m = 0.25;  // r_o for the field (ATLAS: r_j = r_i)
   double point_obstacle_shrink_m = 0.4;   // circles use r_o = radius − this (ATLAS r − 0.4)
   double overlap_obstacle_time_s = 0.1;   // t_c when already inside an obstacle's safe zone
+
+  template <class V>
+  void visit(V& v) {
+    v.group("common", common, "shared by the three models");
+    v.field("N", N, "people considered (the soonest collisions)");
+    v.field("d_min_m", d_min_m, "f_e = k/D below this");
+    v.field("d_mid_offset_m", d_mid_offset_m, "flat part ends at d_min + this");
+    v.field("d_max_offset_m", d_max_offset_m, "f_e reaches 0 at d_min + d_mid + this");
+    v.field("k", k, "avoidance strength, N·m");
+    v.field("obstacle_scale", obstacle_scale, "multiplier of f_e for obstacles");
+    v.field("safe_distance_m", safe_distance_m,
+            "added to the other's radius in the collision test");
+    v.field("field_obstacle_radius_m", field_obstacle_radius_m, "r_o for the field");
+    v.field("point_obstacle_shrink_m", point_obstacle_shrink_m, "circles use r_o = radius − this");
+    v.field("overlap_obstacle_time_s", overlap_obstacle_time_s,
+            "t_c when already inside an obstacle's safe zone");
+  }
 
   static KaraParams atlas_default();
   static KaraParams thor_tuned();   // `optimal: thor1`

@@ -19,6 +19,15 @@ struct MobileManipulatorParams {
   std::vector<BodySphere> spheres;         // link 0 base, 1 torso, 2 + k arm link k
   JointLimits limits;                      // empty vectors: unbounded
   std::vector<std::string> joint_names;    // empty: x, y, theta, lift, arm0, …
+
+  // The kinematics (DH rows, torso and arm poses, body spheres), the limits and the joint names
+  // are left out: structured values (rows, Pose3, VecX, name lists) the visitor has no kind for.
+  template <class V>
+  void visit(V& v) {
+    v.field("name", name, "the robot's name");
+    v.field("has_lift", has_lift, "a vertical prismatic lift is q[3]");
+    v.field("reverse_lift", reverse_lift, "true: the lift moves along −z");
+  }
 };
 
 class MobileManipulator final : public RobotModel {

@@ -14,6 +14,16 @@ struct PlanarArmParams {
   Vec2 base_xy_m = Vec2::Zero();  // position of joint 0 in `map`
   JointLimits limits;             // empty vectors: unbounded positions and velocities
   std::string name = "planar_arm";
+
+  // The base position (Vec2) and the limits (VecX) are left out: the visitor has no vector kinds.
+  template <class V>
+  void visit(V& v) {
+    v.field("link_lengths_m", link_lengths_m, "one entry per link (> 0)");
+    v.field("spheres_per_link", spheres_per_link,
+            "spheres evenly along each link, last at its tip");
+    v.field("sphere_radius_m", sphere_radius_m, "radius of every body sphere");
+    v.field("name", name, "the robot's name");
+  }
 };
 
 class PlanarArm final : public RobotModel {

@@ -12,6 +12,14 @@ struct PointRobotParams {
   double radius_m = 0.3;  // radius of the single body sphere (≥ 0)
   JointLimits limits;     // empty vectors: unbounded positions and velocities
   std::string name = "";  // empty: "point2d" / "point3d"
+
+  // The limits are left out: vectors of the robot's dof (VecX), which the visitor has no kind for.
+  template <class V>
+  void visit(V& v) {
+    v.field("dim", dim, "2 (planar) or 3; dof = workspace dim = dim");
+    v.field("radius_m", radius_m, "radius of the single body sphere");
+    v.field("name", name, "empty: point2d / point3d");
+  }
 };
 
 class PointRobot final : public RobotModel {

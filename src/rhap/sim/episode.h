@@ -88,6 +88,45 @@ struct EpisodeParams {
   std::string record_frames_dir;
   EpisodeConfig config;  // a parameter file's sections, applied last
   double record_period_s = 0.2;
+
+  // Left out: the camera log folder (an output path) and config (parameter trees, not values).
+  template <class V>
+  void visit(V& v) {
+    v.choice(
+        "sensing", sensing, [](Sensing s) { return to_string(s); }, parse_sensing,
+        "oracle or rgbd: how the pipeline learns where people are");
+    v.field("backend", backend, "rgbd: segmentation back-end, truth, dnn or hog");
+    v.field("camera_hz", camera_hz, "rgbd: head camera frame rate");
+    v.field("detect_every", detect_every, "rgbd: segment every detect_every-th frame");
+    v.group("head", head, "rgbd: the HSR head camera's mounting");
+    v.field("map_from_camera", map_from_camera,
+            "rgbd: update the static map from people-free depth");
+    v.field("control_dt_s", control_dt_s, "robot control and world step");
+    v.field("perception_noise_m", perception_noise_m, "σ per axis of reported positions");
+    v.field("perception_latency_s", perception_latency_s,
+            "a report at t shows the person at t − latency");
+    v.field("perception_dropout", perception_dropout, "probability that a report is missing");
+    v.field("base_check_hz", base_check_hz, "check rate for base goals");
+    v.field("whole_body_check_hz", whole_body_check_hz, "... for arm and whole-body goals");
+    v.choice(
+        "people", people, [](RobotResponse r) { return to_string(r); }, parse_robot_response,
+        "give-way, yield-late or ignore: how people respond to the robot");
+    v.field("yield_distance_m", yield_distance_m, "yield-late: braking starts this close");
+    v.field("candidates", candidates, "re-plan initialisations");
+    v.field("candidate_threads", candidate_threads,
+            "... optimised on this many threads (0: OpenMP)");
+    v.field("planning_person_radius_m", planning_person_radius_m,
+            "the person cylinder the planner keeps out of: radius ...");
+    v.field("radius_growth_mps", radius_growth_mps, "... and its growth with prediction time");
+    v.field("predictor_robot_factor", predictor_robot_factor,
+            "rhap: predicted people keep ε_r from the robot");
+    v.group("speed_prior", speed_prior, "rhap: a short history walks towards 1.3 m/s");
+    v.field("people_see_whole_robot", people_see_whole_robot,
+            "people give way to every body sphere (false: the base disc)");
+    v.field("robot_footprint_m", robot_footprint_m, "radius of the base disc");
+    v.field("record", record, "keep frames for the replay");
+    v.field("record_period_s", record_period_s, "time between recorded frames");
+  }
 };
 
 // Social-navigation metrics (as SocNavBench / Arena-Rosnav report them). The distance to a person

@@ -27,6 +27,24 @@ struct ExperimentParams {
   std::string record_frames_dir;
   // Called after each run (under a lock; runs may finish in any order).
   std::function<void(const EpisodeResult&, Sensing, int done, int total)> progress;
+
+  // Left out: the scenarios (scene data, not settings), the camera log folder (an output path)
+  // and the progress callback.
+  template <class V>
+  void visit(V& v) {
+    v.choices(
+        "modes", modes, [](pipeline::PredictionMode m) { return pipeline::to_string(m); },
+        pipeline::parse_prediction_mode, "prediction modes, each of none, cvm, rhap, true-future");
+    v.choices(
+        "sensings", sensings, [](Sensing s) { return to_string(s); }, parse_sensing,
+        "sensings, each oracle or rgbd");
+    v.field("seeds", seeds, "seeds first_seed … first_seed + seeds − 1");
+    v.field("first_seed", first_seed, "");
+    v.field("jobs", jobs, "runs in parallel (0: all cores)");
+    v.group("episode", episode, "every run's parameters (its sensing from sensings)");
+    v.field("record_first_seed", record_first_seed,
+            "keep the replay frames of each grid cell's first seed");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };

@@ -29,6 +29,23 @@ struct PerceivedWalkersParams {
   RenderParams render;
   uint64_t seed = 1;
   std::function<void(int frame, int frames)> progress;  // optional
+
+  // The progress callback is left out.
+  template <class V>
+  void visit(V& v) {
+    v.field("duration_s", duration_s, "recorded time");
+    v.field("walkers", walkers, "people in the arena at once");
+    v.field("camera_hz", camera_hz, "frame rate");
+    v.choice(
+        "camera", camera, [](SequenceCamera c) { return to_string(c); }, parse_sequence_camera,
+        "static (a fixed camera) or robot (the HSR head camera)");
+    v.field("backend", backend, "segmentation back-end: truth, dnn or hog");
+    v.field("detect_every", detect_every, "segment every detect_every-th frame");
+    v.field("association_radius_m", association_radius_m,
+            "a track matches a true person within this (per frame)");
+    v.group("render", render, "the rendered frames");
+    v.field("seed", seed, "render and walker noise");
+  }
   void validate() const;
 };
 

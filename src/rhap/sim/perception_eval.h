@@ -26,6 +26,18 @@ struct PerceptionEvalParams {
   double duration_s = 0.0;       // 0: the sequence's own
   uint64_t seed = 1;             // render noise
   std::function<void(int frame, int frames)> progress;  // optional
+
+  // The progress callback is left out.
+  template <class V>
+  void visit(V& v) {
+    v.group("perception", perception, "the perception cycle");
+    v.group("mot", mot, "CLEAR-MOT matching");
+    v.group("render", render, "the rendered frames");
+    v.field("min_visible_pixels", min_visible_pixels,
+            "fewer visible pixels: not ground truth in that frame");
+    v.field("duration_s", duration_s, "0: the sequence's own");
+    v.field("seed", seed, "render noise");
+  }
 };
 
 // A perceived track point, for writing perceived trajectories (CSV) and prediction experiments.

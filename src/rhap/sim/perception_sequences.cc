@@ -59,6 +59,22 @@ std::vector<Vec2> random_points(std::mt19937_64& rng, int n, const Vec2& lo, con
 
 }  // namespace
 
+const char* to_string(SequenceCamera c) {
+  switch (c) {
+    case SequenceCamera::kRobot:
+      return "robot";
+    case SequenceCamera::kStatic:
+      return "static";
+  }
+  return "unknown";
+}
+
+SequenceCamera parse_sequence_camera(const std::string& name) {
+  for (SequenceCamera c : {SequenceCamera::kRobot, SequenceCamera::kStatic})
+    if (name == to_string(c)) return c;
+  throw Error("camera '" + name + "' is unknown; use robot or static");
+}
+
 io::Scene perception_room() {
   io::Scene s;
   s.name = "perception_room";

@@ -36,6 +36,9 @@ struct PersonTruth {
 };
 
 enum class SequenceCamera { kRobot, kStatic };
+const char* to_string(SequenceCamera c);
+// "robot" | "static" (rhap::Error otherwise).
+SequenceCamera parse_sequence_camera(const std::string& name);
 
 struct PerceptionSequence {
   std::string name;

@@ -46,6 +46,18 @@ struct BodyParams {
   double reference_speed_mps = 1.2;  // amplitudes scale with min(1, speed/this)
   double footprint_radius_m = 0.29;  // every part stays within this of the person's axis
   double max_height_m = 1.99;        // taller people are refused (the cylinder is 2.0 m)
+
+  template <class V>
+  void visit(V& v) {
+    v.field("stride_length_m", stride_length_m, "distance walked per gait cycle (two steps)");
+    v.field("hip_amplitude_rad", hip_amplitude_rad, "peak hip flexion at reference speed");
+    v.field("arm_amplitude_rad", arm_amplitude_rad, "peak shoulder swing at reference speed");
+    v.field("knee_flexion_rad", knee_flexion_rad, "peak knee flexion in swing at reference speed");
+    v.field("reference_speed_mps", reference_speed_mps, "amplitudes scale with min(1, speed/this)");
+    v.field("footprint_radius_m", footprint_radius_m,
+            "every part stays within this of the person's axis");
+    v.field("max_height_m", max_height_m, "taller people are refused");
+  }
 };
 
 // A person whose clothing, skin and hair colours, sleeves, hair length and height (in [1.62, 1.88]

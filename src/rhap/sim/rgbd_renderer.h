@@ -48,6 +48,25 @@ struct DepthNoiseParams {
   double edge_jump_m = 0.1;               // a 4-neighbour this much nearer/farther marks an edge
   double edge_dropout_probability = 0.5;  // edge pixels without a return
   double random_dropout_probability = 0.002;  // any pixel without a return
+
+  template <class V>
+  void visit(V& v) {
+    v.field("enabled", enabled, "false: the exact z of the first hit at any range");
+    v.field("sigma_base_m", sigma_base_m, "a");
+    v.field("sigma_quadratic_per_m", sigma_quadratic_per_m, "b (m of σ per m² of (z − z₀)²)");
+    v.field("sigma_offset_m", sigma_offset_m, "z₀");
+    v.field("sigma_angle_m", sigma_angle_m, "c (grazing term; 0 disables)");
+    v.field("quantise", quantise, "disparity quantisation");
+    v.field("disparity_focal_px", disparity_focal_px, "f_d of the IR camera");
+    v.field("disparity_baseline_m", disparity_baseline_m, "B, projector–camera baseline");
+    v.field("disparity_step_px", disparity_step_px, "quantisation step of the disparity");
+    v.field("min_range_m", min_range_m, "closer returns are NaN");
+    v.field("max_range_m", max_range_m, "farther returns are NaN");
+    v.field("max_incidence_rad", max_incidence_rad, "steeper grazing angles give no return");
+    v.field("edge_jump_m", edge_jump_m, "a 4-neighbour this much nearer/farther marks an edge");
+    v.field("edge_dropout_probability", edge_dropout_probability, "edge pixels without a return");
+    v.field("random_dropout_probability", random_dropout_probability, "any pixel without a return");
+  }
   // Throws rhap::Error naming the field.
   void validate() const;
 };
@@ -60,6 +79,17 @@ struct RgbParams {
   Colour background = rgb255(205, 205, 210);  // pixels that hit nothing (a bright ceiling)
   double noise_sigma = 2.0;  // per-channel noise σ (triangular), in 0–255 levels (0 = none)
   bool antialias = true;     // 4 sub-pixel rays on silhouette pixels (RGB only)
+
+  // The key light direction (Vec3) and the background (Colour) are left out: the visitor has no
+  // vector or colour kind.
+  template <class V>
+  void visit(V& v) {
+    v.field("key_intensity", key_intensity, "Lambertian key light");
+    v.field("fill_intensity", fill_intensity, "Lambertian fill light at the camera");
+    v.field("ambient", ambient, "uniform ambient term");
+    v.field("noise_sigma", noise_sigma, "per-channel noise σ in 0–255 levels (0 = none)");
+    v.field("antialias", antialias, "4 sub-pixel rays on silhouette pixels");
+  }
   void validate() const;
 };
 
@@ -71,6 +101,15 @@ struct RenderParams {
   int tile_px = 16;      // culling tile size
   // No depth noise, no dropouts, no range limits, no RGB noise, no antialiasing: exact images.
   static RenderParams exact();
+
+  template <class V>
+  void visit(V& v) {
+    v.group("depth", depth, "depth noise (Kinect v1 / Xtion-like)");
+    v.group("rgb", rgb, "shading and colour noise");
+    v.group("body", body, "the people's bodies and gait");
+    v.field("near_m", near_m, "hits nearer than this along the optical axis are ignored");
+    v.field("tile_px", tile_px, "culling tile size");
+  }
   void validate() const;
 };
 

@@ -18,6 +18,18 @@ struct WalkerDatasetParams {
   double dropout_probability = 0.02;  // a sample is missing with this probability
   double max_start_delay_s = 5.0;     // walker k enters at U[0, this]
   WalkerParams walker;
+
+  template <class V>
+  void visit(V& v) {
+    v.field("duration_s", duration_s, "recorded time");
+    v.field("walkers", walkers, "people in the arena at once");
+    v.field("sample_period_s", sample_period_s, "time between recorded samples");
+    v.field("position_noise_m", position_noise_m, "σ of the recorded position per axis");
+    v.field("dropout_probability", dropout_probability,
+            "a sample is missing with this probability");
+    v.field("max_start_delay_s", max_start_delay_s, "walker k enters at U[0, this]");
+    v.group("walker", walker, "the simulated people");
+  }
   void validate() const;
 };
 
