@@ -12,3 +12,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/replay_template.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/replay_template.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/replay.html)
 target_include_directories(rhap_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# `rhap bench plan` opens the Ceres peer plugin at run time (bench/peers/ceres_peer.h).
+if(TARGET rhap_ceres_peer)
+  add_dependencies(rhap_cli rhap_ceres_peer)
+endif()

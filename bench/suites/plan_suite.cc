@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "peers/ceres_peer.h"
 #include "rhap/core/parallel.h"
 #include "rhap/distance/composite.h"
 #include "rhap/distance/grid_field.h"
@@ -11,9 +12,6 @@
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/robot/point_robot.h"
 #include "suites/timing.h"
-#ifdef RHAP_HAVE_CERES
-#include "peers/ceres_bridge.h"
-#endif
 
 namespace rhap::bench {
 namespace {
@@ -44,38 +42,35 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.collision_free = res.check.collision_free;
   row.status = planning::to_string(res.status);
   row.max_velocity_ratio = res.check.max_velocity_ratio;
-#ifdef RHAP_HAVE_CERES
   // Ceres on the identical graph and straight-line start, with the same stopping rule
   // (relative cost decrease) and iteration limit; timed like rhap's plan() (build + solve).
-  const planning::PlannerParams& p = planner.params();
-  testing::CeresOptions co;
-  co.linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
-  co.function_tolerance = p.lm.relative_error_tol;
-  co.gradient_tolerance = 1e-10;
-  co.parameter_tolerance = 1e-10;
-  co.max_num_iterations = p.lm.max_iterations;
-  co.initial_trust_region_radius = 1.0 / p.lm.lambda_initial;
-  const planning::Trajectory init =
-      planning::straight_line(request.start_q, request.goal_q, request.t0_s, request.total_time_s,
-                              request.num_states, planner.robot().base_type(),
-                              p.qc * MatX::Identity(planner.robot().dof(), planner.robot().dof()));
-  ceres::Solver::Summary summary;
-  const Timing tc = time_it(
-      [&] {
-        const graph::FactorGraph g = planner.build_graph(request);
-        testing::CeresProblem cp(g, graph::Values(init.states));
-        summary = cp.solve(co);
-      },
-      5, o.budget_ms);
-  row.ceres_ms = tc.median_ms;
-  row.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
-  row.ceres_cost = summary.final_cost;
-  row.speedup_vs_ceres = tc.median_ms / tr.median_ms;
-#else
-  // Built without Ceres: no peer columns (NaN in the table, null in JSON).
+  // Without the plugin (built without Ceres): no peer columns (NaN in the table, null in JSON).
   row.ceres_ms = row.ceres_cost = row.speedup_vs_ceres = NAN;
   row.ceres_iterations = -1;
-#endif
+  if (const CeresPeerSolve ceres = ceres_peer()) {
+    const planning::PlannerParams& p = planner.params();
+    CeresPeerSettings cs;
+    cs.function_tolerance = p.lm.relative_error_tol;
+    cs.gradient_tolerance = 1e-10;
+    cs.parameter_tolerance = 1e-10;
+    cs.max_num_iterations = p.lm.max_iterations;
+    cs.initial_trust_region_radius = 1.0 / p.lm.lambda_initial;
+    const planning::Trajectory init = planning::straight_line(
+        request.start_q, request.goal_q, request.t0_s, request.total_time_s, request.num_states,
+        planner.robot().base_type(),
+        p.qc * MatX::Identity(planner.robot().dof(), planner.robot().dof()));
+    CeresPeerResult peer;
+    const Timing tc = time_it(
+        [&] {
+          const graph::FactorGraph g = planner.build_graph(request);
+          peer = ceres(g, graph::Values(init.states), cs);
+        },
+        5, o.budget_ms);
+    row.ceres_ms = tc.median_ms;
+    row.ceres_iterations = peer.iterations;
+    row.ceres_cost = peer.final_cost;
+    row.speedup_vs_ceres = tc.median_ms / tr.median_ms;
+  }
   return row;
 }
 
