@@ -41,28 +41,16 @@
 #include "rhap/sim/person_body.h"
 #include "rhap/sim/rgbd_renderer.h"
 #include "rhap/sim/walker_dataset.h"
+#include "support/param_trees.h"
 
 namespace rhap::io {
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/rhap_params_visit_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
+  return test::write_params_file("visit_" + name, text);
 }
 
-// Two trees hold the same keys and values (docs aside).
-void expect_same(const ParamTree& a, const ParamTree& b, const std::string& where) {
-  ASSERT_EQ(a.entries.size(), b.entries.size()) << where;
-  for (size_t i = 0; i < a.entries.size(); ++i) {
-    const auto& x = a.entries[i];
-    const auto& y = b.entries[i];
-    EXPECT_EQ(x.key, y.key) << where;
-    EXPECT_EQ(x.value, y.value) << where << "." << x.key;
-    ASSERT_EQ(x.group == nullptr, y.group == nullptr) << where << "." << x.key;
-    if (x.group) expect_same(*x.group, *y.group, where + "." + x.key);
-  }
-}
+using test::expect_same;
 
 // The error message of reading `text` (section `name`) onto a P, or "" when none.
 template <class P>

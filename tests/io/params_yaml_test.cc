@@ -16,28 +16,16 @@
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/prediction/tracks.h"
 #include "rhap/sim/walkers.h"
+#include "support/param_trees.h"
 
 namespace rhap::io {
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/rhap_params_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
+  return test::write_params_file(name, text);
 }
 
-// Two trees hold the same keys and values (docs aside).
-void expect_same(const ParamTree& a, const ParamTree& b, const std::string& where = "") {
-  ASSERT_EQ(a.entries.size(), b.entries.size()) << where;
-  for (size_t i = 0; i < a.entries.size(); ++i) {
-    const auto& x = a.entries[i];
-    const auto& y = b.entries[i];
-    EXPECT_EQ(x.key, y.key) << where;
-    EXPECT_EQ(x.value, y.value) << where << "." << x.key;
-    ASSERT_EQ(x.group == nullptr, y.group == nullptr) << where << "." << x.key;
-    if (x.group) expect_same(*x.group, *y.group, where + "." + x.key);
-  }
-}
+using test::expect_same;
 
 TEST(ParamsYaml, DefaultsWrittenAsYamlReadBackUnchanged) {
   const prediction::GpPredictorParams paper = prediction::GpPredictorParams::paper_thor();
