@@ -26,8 +26,9 @@ namespace {
 
 struct PlanOptions {
   std::string scene, robot, spheres, start, goal, preset = "default", csv, png, config;
-  std::optional<double> time_s;  // --time (unset: the scene's total_time_s)
-  std::optional<int> states;     // --states (unset: the scene's, else 20)
+  std::optional<double> time_s;    // --time (unset: the scene's total_time_s)
+  std::optional<int> states;       // --states (unset: the scene's, else 20)
+  std::optional<int> check_inter;  // --check-inter (unset: the preset's)
   bool json = false;
 };
 
@@ -99,6 +100,7 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
   }
   planning::PlannerParams params = planning::PlannerParams::preset(o.preset, robot->base_type());
   apply_config(o.config, "planner", &params);
+  if (o.check_inter) params.check_inter = *o.check_inter;  // validated by the planner
   const planning::Planner<D> planner(robot, std::make_shared<distance::StaticTimedField<D>>(field),
                                      params);
   return planner.plan(request);
@@ -191,6 +193,9 @@ Command add_plan(CLI::App& root) {
   app->add_option_function<int>(
       "--states", [o](int v) { o->states = v; },
       "support states including start and goal (default: the scene's, else 20)");
+  app->add_option_function<int>(
+      "--check-inter", [o](int v) { o->check_inter = v; },
+      "GP-interpolated obstacle states per interval, any robot (default: the preset's)");
   app->add_option("--preset", o->preset, "planner settings: default, original, rhap, point2d")
       ->default_val("default");
   app->add_option("--config", o->config,

@@ -1,5 +1,7 @@
 #include "suites/plan_suite.h"
 
+#include <time.h>
+
 #include <iomanip>
 #include <sstream>
 
@@ -16,6 +18,13 @@
 namespace rhap::bench {
 namespace {
 
+// CPU time of the calling thread, in ms.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 template <int D>
 PlanBenchRow run_case(const std::string& problem, const std::string& settings,
                       const planning::Planner<D>& planner, const planning::PlanRequest& request,
@@ -25,11 +34,17 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.problem = problem;
   row.states = request.num_states;
   row.settings = settings;
+  row.duration_s = request.total_time_s;
+  row.min_duration_s =
+      planning::minimum_duration_s(planner.robot(), request.start_q, request.goal_q);
+  row.too_short = row.duration_s < row.min_duration_s;
   planning::PlanResult res;
-  std::vector<double> solve_ms, check_ms;
+  std::vector<double> solve_ms, check_ms, cpu_ms;
   const Timing tr = time_it(
       [&] {
+        const double cpu0 = thread_cpu_ms();
         res = planner.plan(request);
+        cpu_ms.push_back(thread_cpu_ms() - cpu0);
         solve_ms.push_back(res.timings.ms("build") + res.timings.ms("solve"));
         check_ms.push_back(res.timings.ms("check"));
       },
@@ -37,6 +52,7 @@ PlanBenchRow run_case(const std::string& problem, const std::string& settings,
   row.rhap_ms = tr.median_ms;
   row.rhap_solve_ms = median(solve_ms);
   row.rhap_check_ms = median(check_ms);
+  row.rhap_cpu_ms = median(cpu_ms);
   row.rhap_iterations = res.solve.iterations;
   row.rhap_cost = res.solve.final_cost;
   row.collision_free = res.check.collision_free;
@@ -114,8 +130,11 @@ std::vector<PlanBenchRow> run_plan_bench(const PlanBenchOptions& o) {
           std::pair{"rhap_hsr", planning::PlannerParams::rhap_hsr()}}) {
       const planning::Planner<3> planner(hsr, f, params);
       for (int n : o.quick ? std::vector<int>{20} : std::vector<int>{20, 40, 80, 160}) {
-        const planning::PlanRequest r{*hs.start, *hs.goal, {}, {}, *hs.total_time_s, n, 0.0};
-        rows.push_back(run_case<3>(name, pname, planner, r, o));
+        // The scene's fixed duration, and the released code's 0.5 s per interval.
+        for (const double t_s : {*hs.total_time_s, (n - 1) * 0.5}) {
+          const planning::PlanRequest r{*hs.start, *hs.goal, {}, {}, t_s, n, 0.0};
+          rows.push_back(run_case<3>(name, pname, planner, r, o));
+        }
       }
     }
   }
@@ -125,21 +144,29 @@ std::vector<PlanBenchRow> run_plan_bench(const PlanBenchOptions& o) {
 std::string format_table(const std::vector<PlanBenchRow>& rows) {
   std::ostringstream os;
   os << std::left << std::setw(26) << "problem" << std::setw(18) << "settings" << std::right
-     << std::setw(5) << "N" << std::setw(11) << "rhap ms" << std::setw(10) << "solve"
-     << std::setw(9) << "check" << std::setw(6) << "it" << std::setw(11) << "ceres ms"
-     << std::setw(6) << "it" << std::setw(10) << "speed-up" << std::setw(13) << "rhap cost"
-     << std::setw(13) << "ceres cost" << std::setw(7) << "free" << std::setw(9) << "|v|/lim"
+     << std::setw(5) << "N" << std::setw(8) << "T s" << std::setw(8) << "Tmin s" << std::setw(11)
+     << "rhap ms" << std::setw(9) << "cpu ms" << std::setw(10) << "solve" << std::setw(9) << "check"
+     << std::setw(6) << "it" << std::setw(11) << "ceres ms" << std::setw(6) << "it" << std::setw(10)
+     << "speed-up" << std::setw(13) << "rhap cost" << std::setw(13) << "ceres cost" << std::setw(7)
+     << "free" << std::setw(9) << "|v|/lim"
      << "\n";
+  bool any_short = false;
   for (const PlanBenchRow& r : rows) {
     os << std::left << std::setw(26) << r.problem << std::setw(18) << r.settings << std::right
-       << std::setw(5) << r.states << std::fixed << std::setprecision(3) << std::setw(11)
-       << r.rhap_ms << std::setw(10) << r.rhap_solve_ms << std::setw(9) << r.rhap_check_ms
-       << std::setw(6) << r.rhap_iterations << std::setw(11) << r.ceres_ms << std::setw(6)
-       << r.ceres_iterations << std::setprecision(2) << std::setw(10) << r.speedup_vs_ceres
-       << std::setprecision(4) << std::setw(13) << r.rhap_cost << std::setw(13) << r.ceres_cost
-       << std::setw(7) << (r.collision_free ? "yes" : "NO") << std::setprecision(2) << std::setw(9)
+       << std::setw(5) << r.states << std::fixed << std::setprecision(1) << std::setw(8)
+       << r.duration_s << std::setw(7) << r.min_duration_s << (r.too_short ? "!" : " ")
+       << std::setprecision(3) << std::setw(11) << r.rhap_ms << std::setw(9) << r.rhap_cpu_ms
+       << std::setw(10) << r.rhap_solve_ms << std::setw(9) << r.rhap_check_ms << std::setw(6)
+       << r.rhap_iterations << std::setw(11) << r.ceres_ms << std::setw(6) << r.ceres_iterations
+       << std::setprecision(2) << std::setw(10) << r.speedup_vs_ceres << std::setprecision(4)
+       << std::setw(13) << r.rhap_cost << std::setw(13) << r.ceres_cost << std::setw(7)
+       << (r.collision_free ? "yes" : "NO") << std::setprecision(2) << std::setw(9)
        << r.max_velocity_ratio << "\n";
+    any_short = any_short || r.too_short;
   }
+  if (any_short)
+    os << "! T is shorter than the velocity limits allow (Tmin): no plan of that duration can "
+          "respect them, whatever the solver (|v|/lim > 1)\n";
   return os.str();
 }
 
@@ -149,6 +176,10 @@ nlohmann::json to_json(const std::vector<PlanBenchRow>& rows) {
     out.push_back({{"problem", r.problem},
                    {"states", r.states},
                    {"settings", r.settings},
+                   {"duration_s", r.duration_s},
+                   {"min_duration_s", r.min_duration_s},
+                   {"too_short_for_limits", r.too_short},
+                   {"rhap_cpu_median_ms", r.rhap_cpu_ms},
                    {"rhap_median_ms", r.rhap_ms},
                    {"rhap_solve_median_ms", r.rhap_solve_ms},
                    {"rhap_check_median_ms", r.rhap_check_ms},

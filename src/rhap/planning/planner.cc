@@ -84,10 +84,6 @@ const char* to_string(PlanStatus s) {
   return "unknown";
 }
 
-namespace {
-
-// A lower bound on the duration of start → goal within the velocity limits: every joint at its
-// limit the whole way (a planar base's translation at its faster axis), the slowest joint decides.
 double minimum_duration_s(const robot::RobotModel& robot, const VecX& start, const VecX& goal) {
   const VecX& vmax = robot.limits().velocity_max;
   double t = 0.0;
@@ -104,8 +100,6 @@ double minimum_duration_s(const robot::RobotModel& robot, const VecX& start, con
       t = std::max(t, std::abs(goal[j] - start[j]) / vmax[j]);
   return t;
 }
-
-}  // namespace
 
 template <int D>
 Planner<D>::Planner(std::shared_ptr<const robot::RobotModel> robot,

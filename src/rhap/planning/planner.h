@@ -108,6 +108,11 @@ struct PlanResult {
   std::string brief() const;
 };
 
+// A lower bound on the duration of start → goal within the velocity limits: every joint at its
+// limit the whole way (a planar base's translation at its faster axis), the slowest joint
+// decides. A request shorter than this ends kOverVelocityLimit, its message giving this bound.
+double minimum_duration_s(const robot::RobotModel& robot, const VecX& start, const VecX& goal);
+
 template <int D>
 class Planner {
  public:
