@@ -59,4 +59,8 @@ printf 'walkers:\n  speed_min_mps: 0.5\n  speed_max_mps: 0.5\n' >"$dir/slow.yaml
   --json >"$dir/slow.json" 2>/dev/null
 check '[ -s "$dir/slow.json" ] && ! cmp -s "$dir/fast.json" "$dir/slow.json"' \
   "a walkers section changes the simulated people"
+"$rhap" plan --scene "$scene" --robot point --preset point2d --check-inter 0 --json \
+  >"$dir/ci0.json" 2>/dev/null
+check '[ $? -eq 0 ] && grep -q "\"collision_free\"" "$dir/ci0.json"' "--check-inter 0 plans the point robot"
+expect 2 "interpolation counts must be >= 0" -- "$rhap" plan --scene "$scene" --robot point --check-inter -1
 exit $fail

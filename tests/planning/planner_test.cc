@@ -172,6 +172,13 @@ TEST(Planner, TooFastIsNotCollisionFree) {
   EXPECT_NE(fast.brief().find("over_velocity_limit"), std::string::npos);
   // 2 m at the base's 0.17 m/s takes at least 11.8 s: the message says so.
   EXPECT_NE(fast.message.find("needs at least 11.7647 s"), std::string::npos) << fast.message;
+  EXPECT_NEAR(minimum_duration_s(*hsr, r.start_q, r.goal_q), 2.0 / 0.17, 1e-9);
+  // The slowest joint decides: a 3 rad yaw turn at the base's yaw limit.
+  VecX turn = VecX::Zero(8);
+  turn[2] = 3.0;
+  EXPECT_NEAR(minimum_duration_s(*hsr, VecX::Zero(8), turn),
+              3.0 / hsr->limits().velocity_max[2], 1e-9);
+  EXPECT_EQ(minimum_duration_s(*hsr, r.goal_q, r.goal_q), 0.0);
 }
 
 TEST(Planner, TryPlanReturnsAStatusForABadRequest) {
