@@ -62,5 +62,5 @@ check '[ -s "$dir/slow.json" ] && ! cmp -s "$dir/fast.json" "$dir/slow.json"' \
 "$rhap" plan --scene "$scene" --robot point --preset point2d --check-inter 0 --json \
   >"$dir/ci0.json" 2>/dev/null
 check '[ $? -eq 0 ] && grep -q "\"collision_free\"" "$dir/ci0.json"' "--check-inter 0 plans the point robot"
-expect 2 "interpolation counts must be >= 0" -- "$rhap" plan --scene "$scene" --robot point --check-inter -1
+expect 2 "check_inter = -1 must be >= 0" -- "$rhap" plan --scene "$scene" --robot point --check-inter -1
 exit $fail

@@ -53,11 +53,13 @@ PlannerParams PlannerParams::preset(const std::string& name, robot::BaseType bas
 }
 
 void PlannerParams::validate() const {
-  const auto need = [](bool ok, const char* what) { check(ok, "PlannerParams", what); };
+  const auto need = [](bool ok, const std::string& what) { check(ok, "PlannerParams", what); };
   need(std::isfinite(qc) && qc > 0, "qc must be finite and > 0");
   need(std::isfinite(obstacle.epsilon_m) && obstacle.epsilon_m >= 0, "epsilon_m must be >= 0");
   need(std::isfinite(obstacle.sigma) && obstacle.sigma > 0, "obstacle sigma must be > 0");
-  need(check_inter >= 0 && velocity_check_inter >= 0, "interpolation counts must be >= 0");
+  need(check_inter >= 0, "check_inter = " + std::to_string(check_inter) + " must be >= 0");
+  need(velocity_check_inter >= 0,
+       "velocity_check_inter = " + std::to_string(velocity_check_inter) + " must be >= 0");
   need(collision_check_inter >= 1, "collision_check_inter must be >= 1");
   need(std::isfinite(prior_sigma) && prior_sigma > 0, "prior_sigma must be > 0");
   need(std::isfinite(limit_sigma) && limit_sigma > 0, "limit_sigma must be > 0");
