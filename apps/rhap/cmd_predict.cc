@@ -9,6 +9,7 @@
 // discovered from the samples up to its last observed step (causal_goals.h). --diagnose and
 // --plot-worst say which people carry rhap's error (diagnosis.h).
 #include <chrono>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -343,6 +344,16 @@ int run_eval(EvalOptions o) {
             << in.goals_m.size() << " goals" << (in.goals_discovered ? " (discovered)" : "")
             << (in.map ? ", map " + in.map->source : std::string(", no map")) << "\n";
   const EvaluationTable table = evaluate(in.dataset, protocol, predictors, params);
+  // A whole dataset (not one shard of it) without a single problem is a mistake in the input,
+  // not a result: say what a problem needs instead of printing a table of NaN.
+  bool any = false;
+  for (const auto& m : table.methods)
+    for (const auto& c : m.cells) any = any || c.problems() > 0;
+  check(any || params.shard_count > 1, in.dataset.name,
+        "no prediction problem: no track covers an observation and a horizon (" +
+            protocol.describe() + "; the shortest horizon " +
+            format_number(*std::min_element(params.horizons_s.begin(), params.horizons_s.end())) +
+            " s)");
   nlohmann::json goals = nlohmann::json::array();
   for (size_t k = 0; k < in.goals_m.size(); ++k)
     goals.push_back(

@@ -54,9 +54,9 @@ open(sys.argv[1] + '/huge.png', 'wb').write(png)
 open(sys.argv[1] + '/huge_map.yaml', 'w').write('image: huge.png\nresolution: 0.1\norigin: [0, 0, 0]\n')
 PY
 expect 2 "huge.png: cannot decode the PNG: the PNG header promises 100000 x 100000 pixels" -- "$rhap" field "$dir/huge_map.yaml" --png "$dir/h.png"
-# A one-line track file cannot cover a goal map: the error names the file.
+# A one-sample track file has no prediction problem: the error names the dataset.
 printf 't_s,id,x_m,y_m\n0,1,1,1\n' >"$dir/one.csv"
-expect 2 "one.csv: goal discovery" -- "$rhap" predict eval --dataset "$dir/one.csv"
+expect 2 "one: no prediction problem" -- "$rhap" predict eval --dataset "$dir/one.csv"
 # A collision-free plan that is too fast for the robot is not called collision_free.
 "$rhap" plan --scene "${2:-.}/examples/scenes/hsr_table_reach.yaml" --time 2 --json >"$dir/fast.json" 2>/dev/null
 check 'grep -q "\"status\": \"over_velocity_limit\"" "$dir/fast.json" && grep -q "\"collision_free\": false" "$dir/fast.json"' \

@@ -49,7 +49,7 @@ TEST(CausalGoals, BadInputIsAnError) {
   Dataset d = two_pauses();
   d.tracks[0].times_s[5] = d.tracks[0].times_s[4];
   EXPECT_THROW(CausalGoalDiscovery(d, Vec2(0, 0), Vec2(8, 3)), Error);
-  EXPECT_THROW(CausalGoalDiscovery(two_pauses(), Vec2(0, 0), Vec2(0, 3)), Error);
+  EXPECT_THROW(CausalGoalDiscovery(two_pauses(), Vec2(0, 0), Vec2(-1, 3)), Error);  // inverted
 }
 
 }  // namespace

@@ -136,7 +136,10 @@ TEST(Goals, TrackInputAndBadInput) {
   GoalMapParams bad;
   bad.cell_size_m = 0.0;
   EXPECT_THROW(GoalMap::covering(Vec2(0, 0), Vec2(1, 1), bad), Error);
-  EXPECT_THROW(GoalMap::covering(Vec2(0, 0), Vec2(0, 1)), Error);
+  EXPECT_THROW(GoalMap::covering(Vec2(0, 0), Vec2(-1, 1)), Error);  // inverted
+  // Every track on one line (or one point): a box one cell wide on that axis.
+  const GoalMap flat = GoalMap::covering(Vec2(0, 0), Vec2(0, 1));
+  EXPECT_EQ(flat.visits().geometry().size, Vec2i(1, 2));
 }
 
 }  // namespace

@@ -33,8 +33,9 @@ GoalMap::GoalMap(const grid::GridGeometry2& area, GoalMapParams params) : params
 
 GoalMap GoalMap::covering(const Vec2& min_m, const Vec2& max_m, GoalMapParams params) {
   params.validate("GoalMap::covering");
-  check(finite(min_m) && finite(max_m) && (max_m.array() > min_m.array()).all(),
-        "GoalMap::covering", "the box must be finite with max > min on both axes");
+  // A flat box (every track on one line, or a single point) is one cell wide on that axis.
+  check(finite(min_m) && finite(max_m) && (max_m.array() >= min_m.array()).all(),
+        "GoalMap::covering", "the box must be finite with max >= min on both axes");
   const double c = params.cell_size_m;
   Vec2i size;
   for (int a = 0; a < 2; ++a)
