@@ -21,9 +21,9 @@ Trajectory line(const Vec2& a, const Vec2& b, int n) {
 TEST(Candidates, PassingInitialisationsGoLeftAndRightOfTheObstacleAndKeepTheEnds) {
   const Trajectory init = line(Vec2(-2, 0), Vec2(2, 0), 21);  // 0.4 m/s along x
   MovingObstacle o;  // walks towards the path's middle, meets it at t = 5 s, x = 0
-  o.t0_s = 0.0;
-  o.dt_s = 0.5;
-  for (int k = 0; k < 20; ++k) o.positions_m.push_back(Vec2(2.0 - 0.4 * k * 0.5, 0.0));
+  o.path.t0_s = 0.0;
+  o.path.dt_s = 0.5;
+  for (int k = 0; k < 20; ++k) o.path.positions_m.push_back(Vec2(2.0 - 0.4 * k * 0.5, 0.0));
   for (int side : {+1, -1}) {
     const auto bent = passing_initialisation(init, o, side, 0.8, 0.25, 0.1);
     ASSERT_TRUE(bent.has_value());
@@ -37,10 +37,10 @@ TEST(Candidates, PassingInitialisationsGoLeftAndRightOfTheObstacleAndKeepTheEnds
   }
   // An obstacle that never comes near the path gives no candidate.
   MovingObstacle far = o;
-  for (Vec2& p : far.positions_m) p.y() += 3.0;
+  for (Vec2& p : far.path.positions_m) p.y() += 3.0;
   EXPECT_FALSE(passing_initialisation(init, far, +1, 0.8, 0.25, 0.1).has_value());
-  EXPECT_EQ(o.position_at(-1.0), o.positions_m.front());
-  EXPECT_EQ(o.position_at(100.0), o.positions_m.back());
+  EXPECT_EQ(o.position_at(-1.0), o.path.positions_m.front());
+  EXPECT_EQ(o.position_at(100.0), o.path.positions_m.back());
   EXPECT_NEAR(o.position_at(0.25).x(), 2.0 - 0.1, 1e-12);
 }
 
@@ -64,7 +64,7 @@ TEST(Candidates, APersonHeadOnIsPassedOnASide) {
   RecedingHorizonPlanner rh(robot, params);
   rh.set_goal(goal);
   MovingObstacle person;
-  person.positions_m = {Vec2(0.0, 0.0)};
+  person.path.positions_m = {Vec2(0.0, 0.0)};
   const CycleResult c = rh.cycle(0.0, start, VecX::Zero(8), CycleWorld{field, nullptr, {person}});
   ASSERT_EQ(c.action, CycleAction::kReplanned) << c.message;
   EXPECT_EQ(c.solves, 3);  // the straight line, left, right (no previous plan)

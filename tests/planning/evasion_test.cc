@@ -41,7 +41,7 @@ struct Scene {
     field->update(p);
     CycleWorld world{field, nullptr, {}};
     for (const auto& person : p.people)
-      world.moving_obstacles.push_back({t, 0.5, person.positions_m, 0.3});
+      world.moving_obstacles.push_back({{t, 0.5, person.positions_m}, 0.3});
     return world;
   }
   // Closed loop at 5 Hz for 12 s; the robot follows its trajectory exactly. Returns the minimum

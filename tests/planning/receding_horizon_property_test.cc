@@ -120,7 +120,7 @@ TEST(RecedingHorizonProperty, AHandedOutTrajectoryNeverCollidesWithWhatThePlanne
       for (size_t j = 0; j < c.people.size(); ++j) {
         distance::PersonPrediction p;
         for (int s = 0; s < 20; ++s) p.positions_m.push_back(person_at(c, j, t + 0.5 * s));
-        world.moving_obstacles.push_back({t, 0.5, p.positions_m, 0.3});
+        world.moving_obstacles.push_back({{t, 0.5, p.positions_m}, 0.3});
         pred.people.push_back(std::move(p));
       }
       auto field = std::make_shared<distance::LazyCompositeField>(

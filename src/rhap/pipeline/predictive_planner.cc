@@ -168,8 +168,9 @@ CycleReport PredictivePlanner::cycle(double t_s, const VecX& q, const VecX& v) {
   world.field = field_;
   world.static_field = static_;
   for (const distance::PersonPrediction& p : report.predictions.people)
-    world.moving_obstacles.push_back({report.predictions.t0_s, params_.composite.dt_s,
-                                      p.positions_m, params_.composite.person.radius_m});
+    world.moving_obstacles.push_back(
+        {{report.predictions.t0_s, params_.composite.dt_s, p.positions_m},
+         params_.composite.person.radius_m});
   composite_timer.stop();
   StageTimer plan_timer(&report.timings, "plan");
   report.plan = planner_.cycle(t_s, q, v, std::move(world));

@@ -5,16 +5,6 @@
 
 namespace rhap::planning {
 
-Vec2 MovingObstacle::position_at(double t_s) const {
-  if (positions_m.empty()) return Vec2(NAN, NAN);
-  const double u = (t_s - t0_s) / dt_s;
-  if (!(u > 0.0)) return positions_m.front();
-  const size_t k = static_cast<size_t>(std::floor(u));
-  if (k + 1 >= positions_m.size()) return positions_m.back();
-  const double f = u - static_cast<double>(k);
-  return (1.0 - f) * positions_m[k] + f * positions_m[k + 1];
-}
-
 void set_base_velocities_from_positions(Trajectory* t) {
   const int n = t->size(), d = t->dof();
   for (int k = 1; k < n; ++k) {
@@ -31,7 +21,7 @@ std::optional<Trajectory> passing_initialisation(const Trajectory& init,
                                                  double pass_distance_m, double margin_m,
                                                  double lateral_speed_mps) {
   const int n = init.size();
-  if (n < 3 || obstacle.positions_m.empty()) return std::nullopt;
+  if (n < 3 || obstacle.path.positions_m.empty()) return std::nullopt;
   int k_star = 0;
   double d_star = INFINITY;
   std::vector<double> gap(n);

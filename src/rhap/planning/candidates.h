@@ -13,19 +13,21 @@
 #include <optional>
 #include <vector>
 
+#include "rhap/core/timed_path.h"
 #include "rhap/core/types.h"
 #include "rhap/planning/trajectory.h"
 
 namespace rhap::planning {
 
-// Something that moves: its centre at t0_s + k·dt_s (before t0: the first, after the last: the
-// last), a disc of radius_m around it.
+// Something that moves: a disc of radius_m around its centre on `path` (before its start: the
+// first position, after its end: the last).
 struct MovingObstacle {
-  double t0_s = 0.0;
-  double dt_s = 0.5;
-  std::vector<Vec2> positions_m;
+  TimedPath path{0.0, 0.5, {}};
   double radius_m = 0.3;
-  Vec2 position_at(double t_s) const;
+  // NaN for an obstacle without positions.
+  Vec2 position_at(double t_s) const {
+    return path.positions_m.empty() ? Vec2(NAN, NAN) : path.at(t_s);
+  }
 };
 
 // The path `init` (an SE(2)-base trajectory: q = [x, y, θ, …], q̇ in the body frame) bent to pass

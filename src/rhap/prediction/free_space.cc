@@ -7,16 +7,6 @@
 
 namespace rhap::prediction {
 
-Vec2 SampledPath::at(double t_s) const {
-  check(!positions_m.empty(), "SampledPath::at", "the path is empty");
-  const double u = (t_s - t0_s) / dt_s;
-  if (!(u > 0.0)) return positions_m.front();
-  const size_t k = static_cast<size_t>(std::floor(u));
-  if (k + 1 >= positions_m.size()) return positions_m.back();
-  const double a = u - static_cast<double>(k);
-  return (1.0 - a) * positions_m[k] + a * positions_m[k + 1];
-}
-
 int keep_in_free_space(std::vector<Vec2>& path, const distance::DistanceField2* field,
                        double substep_m) {
   check(std::isfinite(substep_m) && substep_m > 0.0, "keep_in_free_space", "substep_m must be > 0");

@@ -8,20 +8,14 @@
 // edge, a walker can leave the map only where no wall is in the way.
 #include <vector>
 
+#include "rhap/core/timed_path.h"
 #include "rhap/core/types.h"
 #include "rhap/distance/field.h"
 
 namespace rhap::prediction {
 
-// Positions equally spaced in time: positions_m[k] at t0_s + k·dt_s (k = 0 is the present).
-struct SampledPath {
-  double t0_s = 0.0;
-  double dt_s = 0.1;
-  std::vector<Vec2> positions_m;
-  // Linear interpolation; before t0: the first position, after the end: the last (rhap::Error
-  // when empty).
-  Vec2 at(double t_s) const;
-};
+// A predicted path: positions equally spaced in time from the present (core/timed_path.h).
+using SampledPath = TimedPath;
 
 // Rewrites `path` as described above (nothing changes without a field or with fewer than two
 // positions). Returns the number of sub-steps that were bent or stopped.
