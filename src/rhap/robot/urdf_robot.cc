@@ -109,6 +109,23 @@ urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml,
   return model;
 }
 
+// urdfdom's links hold their children by shared_ptr: a URDF whose joints close a loop (refused
+// by walk_tree) is a reference cycle that would never be freed. This guard breaks the links'
+// child and parent-joint pointers when parsing ends, by return or by error.
+struct UrdfModelGuard {
+  const urdf::ModelInterfaceSharedPtr& model;
+  ~UrdfModelGuard() {
+    if (!model) return;
+    for (auto& [name, link] : model->links_) {
+      (void)name;
+      if (!link) continue;
+      link->child_links.clear();
+      link->child_joints.clear();
+      link->parent_joint.reset();
+    }
+  }
+};
+
 // rhap's kind of a URDF joint inside the tree; floating and planar joints are refused.
 UrdfRobot::JointKind joint_kind(const urdf::Joint& j, const std::string& jw) {
   switch (j.type) {
@@ -369,6 +386,7 @@ UrdfRobot UrdfRobot::load(const std::string& urdf_path, const std::string& spher
 UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spheres_yaml,
                            const std::string& urdf_where, const std::string& yaml_where) {
   const urdf::ModelInterfaceSharedPtr model = parse_urdf_model(urdf_xml, urdf_where);
+  const UrdfModelGuard guard{model};
   UrdfRobot robot;
   robot.name_ = model->getName();
   UrdfTree tree = walk_tree(*model, urdf_where);
