@@ -176,8 +176,8 @@ TEST(Planner, TooFastIsNotCollisionFree) {
   // The slowest joint decides: a 3 rad yaw turn at the base's yaw limit.
   VecX turn = VecX::Zero(8);
   turn[2] = 3.0;
-  EXPECT_NEAR(minimum_duration_s(*hsr, VecX::Zero(8), turn),
-              3.0 / hsr->limits().velocity_max[2], 1e-9);
+  EXPECT_NEAR(minimum_duration_s(*hsr, VecX::Zero(8), turn), 3.0 / hsr->limits().velocity_max[2],
+              1e-9);
   EXPECT_EQ(minimum_duration_s(*hsr, r.goal_q, r.goal_q), 0.0);
 }
 
