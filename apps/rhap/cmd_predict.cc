@@ -8,8 +8,8 @@
 // with a goal file every problem gets its goals, without one each problem gets the goals
 // discovered from the samples up to its last observed step (causal_goals.h). --diagnose and
 // --plot-worst say which people carry rhap's error (diagnosis.h).
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <map>
