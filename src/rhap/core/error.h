@@ -18,6 +18,9 @@ inline void check(bool ok, const std::string& where, const std::string& what) {
 
 // Shortest round-trip text of a number, for messages.
 std::string format_number(double v);
+// The shortest text that reads back as exactly v ("0.85", "1.5707963267948966", "inf").
+std::string format_exact(double v);
+std::string format_exact(float v);
 // Parameter checks shared by the params structs' validate(): "<where>: <name> = <v> must be …".
 void check_positive(double v, const std::string& where, const char* name);      // finite, > 0
 void check_non_negative(double v, const std::string& where, const char* name);  // finite, >= 0

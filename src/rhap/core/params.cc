@@ -1,7 +1,6 @@
 #include "rhap/core/params.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -114,25 +113,9 @@ std::vector<std::string> parse_param_name_list(const std::string& text, const st
   return list_items(text, where, "names");
 }
 
-namespace {
-
-template <class T>
-std::string shortest(T v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
-std::string format_param_number(double v) { return shortest(v); }
-std::string format_param_number(float v) { return shortest(v); }
-
 std::string format_param_list(const std::vector<double>& v) {
   std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_param_number(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_exact(v[i]);
   return s + "]";
 }
 

@@ -49,19 +49,12 @@ std::string format_param_list(const std::vector<int>& v);
 // "[rhap, cvm]" ↔ names (each non-empty; a choice's from() decides which are known).
 std::vector<std::string> parse_param_name_list(const std::string& text, const std::string& where);
 std::string format_param_name_list(const std::vector<std::string>& names);
-// The shortest text that reads back as exactly v ("0.85", "1.5707963267948966", "inf").
-std::string format_param_number(double v);
-std::string format_param_number(float v);
 
 // Collects a struct's fields into a tree.
 class ParamWriter {
  public:
-  void field(const char* key, double& v, const char* doc = "") {
-    add(key, format_param_number(v), doc);
-  }
-  void field(const char* key, float& v, const char* doc = "") {
-    add(key, format_param_number(v), doc);
-  }
+  void field(const char* key, double& v, const char* doc = "") { add(key, format_exact(v), doc); }
+  void field(const char* key, float& v, const char* doc = "") { add(key, format_exact(v), doc); }
   void field(const char* key, int& v, const char* doc = "") { add(key, std::to_string(v), doc); }
   void field(const char* key, int64_t& v, const char* doc = "") {
     add(key, std::to_string(v), doc);

@@ -99,13 +99,6 @@ int64_t pgm_header_int(const std::string& token, const std::string& field, const
   return v;
 }
 
-// Shortest decimal text that reads back as the same double.
-std::string shortest(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -294,8 +287,8 @@ MapYaml read_map_keys(const YAML::Node& root, const std::string& yaml_path) {
   const RosMap& map = out.map;
   if (!(0.0 <= map.free_thresh && map.free_thresh <= map.occupied_thresh &&
         map.occupied_thresh <= 1.0)) {
-    throw Error(yaml_path + ": thresholds free_thresh " + shortest(map.free_thresh) +
-                " and occupied_thresh " + shortest(map.occupied_thresh) +
+    throw Error(yaml_path + ": thresholds free_thresh " + format_exact(map.free_thresh) +
+                " and occupied_thresh " + format_exact(map.occupied_thresh) +
                 " must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   }
   return out;
@@ -495,7 +488,7 @@ void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occ
   const double res = g.voxel_size_m[0];
   if (std::abs(g.voxel_size_m[1] - res) > 1e-12 * res) {
     throw Error(yaml_path + ": a ROS map needs square pixels; the grid's voxel is " +
-                shortest(g.voxel_size_m[0]) + " x " + shortest(g.voxel_size_m[1]) + " m");
+                format_exact(g.voxel_size_m[0]) + " x " + format_exact(g.voxel_size_m[1]) + " m");
   }
   if (unknown_mask != nullptr && !(unknown_mask->geometry() == g)) {
     throw Error(yaml_path + ": the unknown mask's geometry (" + describe(unknown_mask->geometry()) +
@@ -535,8 +528,8 @@ void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occ
   std::ofstream out(yaml_path, std::ios::trunc);
   if (!out) throw Error(yaml_path + ": cannot open the file for writing");
   out << "image: " << quoted << "\n"
-      << "resolution: " << shortest(res) << "\n"
-      << "origin: [" << shortest(corner[0]) << ", " << shortest(corner[1]) << ", 0.0]\n"
+      << "resolution: " << format_exact(res) << "\n"
+      << "origin: [" << format_exact(corner[0]) << ", " << format_exact(corner[1]) << ", 0.0]\n"
       << "negate: 0\n"
       << "occupied_thresh: 0.65\n"
       << "free_thresh: 0.196\n"

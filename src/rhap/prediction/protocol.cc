@@ -120,7 +120,7 @@ Completeness parse_completeness(const std::string& name) {
 }
 
 std::string format_grid_origin(double origin_s) {
-  return std::isnan(origin_s) ? "earliest" : format_param_number(origin_s);
+  return std::isnan(origin_s) ? "earliest" : format_exact(origin_s);
 }
 
 double parse_grid_origin(const std::string& text) {
