@@ -2,6 +2,8 @@
 file(GLOB_RECURSE RHAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rhap/*.cc)
 find_package(urdfdom REQUIRED)  # robot/urdf_robot.cc
 find_package(PNG REQUIRED)      # io/image_codec.cc (instead of OpenCV's codecs: ~120 libraries)
+find_package(PkgConfig REQUIRED)  # libzstd (io/mcap_writer.cc: compressed MCAP chunks)
+pkg_check_modules(RHAP_ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_library(rhap ${RHAP_SOURCES})
 add_library(rhap::rhap ALIAS rhap)
 target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -9,7 +11,7 @@ target_include_directories(rhap PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_
 target_link_libraries(rhap PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                            PRIVATE $<BUILD_INTERFACE:rhap_options> yaml-cpp opencv_core
                                    opencv_imgproc opencv_dnn opencv_objdetect PNG::PNG
-                                   urdfdom::urdfdom_model)
+                                   urdfdom::urdfdom_model PkgConfig::RHAP_ZSTD)
 # Where `make models` writes the converted dnn segmentation models (perception/dnn_segmenter.h);
 # $RHAP_MODEL_DIR overrides it at run time.
 target_compile_definitions(rhap PRIVATE RHAP_DEFAULT_MODEL_DIR="${PROJECT_BINARY_DIR}/models")

@@ -1,5 +1,6 @@
 // rhap plan --scene SCENE.yaml --robot hsr|point|planar3|URDF [--start "…"] [--goal "…"]
-//           [--time S] [--states N] [--preset …] [--csv OUT.csv] [--png OUT.png] [--json]
+//           [--time S] [--states N] [--preset …] [--csv OUT.csv] [--png OUT.png]
+//           [--mcap OUT.mcap] [--json]
 // One GPMP2 solve on a scene's signed distance field, then a dense collision and velocity check.
 #include <cmath>
 #include <fstream>
@@ -11,6 +12,8 @@
 
 #include "commands.h"
 #include "config_sections.h"
+#include "mcap_export.h"
+#include "output_path.h"
 #include "parse_vector.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
@@ -25,7 +28,7 @@ namespace rhap::cli {
 namespace {
 
 struct PlanOptions {
-  std::string scene, robot, spheres, start, goal, preset = "default", csv, png, config;
+  std::string scene, robot, spheres, start, goal, preset = "default", csv, png, mcap, config;
   std::optional<double> time_s;    // --time (unset: the scene's total_time_s)
   std::optional<int> states;       // --states (unset: the scene's, else 20)
   std::optional<int> check_inter;  // --check-inter (unset: the preset's)
@@ -96,7 +99,8 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
     const grid::OccupancyGrid3 occ = io::rasterise3(scene);
     field = std::make_shared<distance::GridDistanceField3>(
         distance::GridDistanceField3::from_occupancy(occ));
-    if (!o.png.empty()) *floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
+    if (!o.png.empty() || !o.mcap.empty())
+      *floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
   }
   planning::PlannerParams params = planning::PlannerParams::preset(o.preset, robot->base_type());
   apply_config(o.config, "planner", &params);
@@ -107,6 +111,7 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
 }
 
 int run_plan(const PlanOptions& o) {
+  check_output_folder(o.mcap, "--mcap");
   const io::Scene scene = io::read_scene(o.scene);
   const std::string robot_name = o.robot.empty() ? scene.robot : o.robot;
   check(!robot_name.empty(), o.scene, "the scene names no robot; pass --robot");
@@ -134,30 +139,31 @@ int run_plan(const PlanOptions& o) {
       planar ? solve<2>(o, scene, robot, r, &floor_sdf) : solve<3>(o, scene, robot, r, &floor_sdf);
   if (!o.csv.empty()) write_csv(o.csv, res.trajectory, *robot);
   if (!o.png.empty()) draw_plan(o.png, floor_sdf, res.trajectory, *robot, res);
+  nlohmann::json j = {{"scene", scene.name},
+                      {"robot", robot->name()},
+                      {"status", planning::to_string(res.status)},
+                      {"message", res.message},
+                      {"collision_free", res.collision_free()},
+                      {"solver", graph::to_string(res.solve.status)},
+                      {"iterations", res.solve.iterations},
+                      {"initial_cost", res.solve.initial_cost},
+                      {"final_cost", res.solve.final_cost},
+                      {"solve_ms", res.timings.ms("solve")},
+                      {"total_ms", res.timings.total_ms()},
+                      {"min_clearance_m", res.check.min_clearance_m},
+                      {"max_velocity_ratio", res.check.max_velocity_ratio},
+                      {"states", r.num_states},
+                      {"total_time_s", r.total_time_s},
+                      {"preset", o.preset}};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const graph::SolveResult::Step& st : res.solve.log)
+    steps.push_back({{"iteration", st.iteration},
+                     {"cost", st.cost},
+                     {"lambda", st.lambda},
+                     {"rejected", st.rejected}});
+  j["solver_log"] = steps;  // one entry per accepted LM step
+  if (!o.mcap.empty()) write_plan_mcap(o.mcap, scene, *robot, res, floor_sdf, j);
   if (o.json) {
-    nlohmann::json j = {{"scene", scene.name},
-                        {"robot", robot->name()},
-                        {"status", planning::to_string(res.status)},
-                        {"message", res.message},
-                        {"collision_free", res.collision_free()},
-                        {"solver", graph::to_string(res.solve.status)},
-                        {"iterations", res.solve.iterations},
-                        {"initial_cost", res.solve.initial_cost},
-                        {"final_cost", res.solve.final_cost},
-                        {"solve_ms", res.timings.ms("solve")},
-                        {"total_ms", res.timings.total_ms()},
-                        {"min_clearance_m", res.check.min_clearance_m},
-                        {"max_velocity_ratio", res.check.max_velocity_ratio},
-                        {"states", r.num_states},
-                        {"total_time_s", r.total_time_s},
-                        {"preset", o.preset}};
-    nlohmann::json steps = nlohmann::json::array();
-    for (const graph::SolveResult::Step& st : res.solve.log)
-      steps.push_back({{"iteration", st.iteration},
-                       {"cost", st.cost},
-                       {"lambda", st.lambda},
-                       {"rejected", st.rejected}});
-    j["solver_log"] = steps;  // one entry per accepted LM step
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << scene.name << " / " << robot->name() << ": " << planning::to_string(res.status)
@@ -202,6 +208,9 @@ Command add_plan(CLI::App& root) {
                   "YAML whose planner section overrides the preset (rhap config defaults planner)");
   app->add_option("--csv", o->csv, "write the support states to this CSV");
   app->add_option("--png", o->png, "draw the map, the field and the trajectory to this PNG");
+  app->add_option("--mcap", o->mcap,
+                  "write the scene, field, plan and robot spheres as an MCAP file for Foxglove "
+                  "(docs/mcap.md)");
   app->add_flag("--json", o->json, "print the result as JSON");
   return {app, [o] { return run_plan(*o); }};
 }
