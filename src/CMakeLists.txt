@@ -1,4 +1,4 @@
-# One library, one folder per module under rhap/ (see DESIGN.md). New .cc files are picked up.
+# One library, one folder per module under rhap/ (docs/architecture.md); new .cc files join.
 file(GLOB_RECURSE RHAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rhap/*.cc)
 find_package(urdfdom REQUIRED)  # robot/urdf_robot.cc
 find_package(PNG REQUIRED)      # io/image_codec.cc (instead of OpenCV's codecs: ~120 libraries)

@@ -9,9 +9,12 @@ add_executable(rhap_tests ${RHAP_TEST_SOURCES} ${RHAP_TEST_SUPPORT})
 target_include_directories(rhap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
 # OpenCV's image codecs only here, for the photos the segmenter tests read (support/image_file.h).
 target_link_libraries(rhap_tests PRIVATE rhap rhap_baselines rhap_options GTest::gtest_main Ceres::ceres
-                                         opencv_core opencv_imgproc opencv_imgcodecs)
-target_compile_definitions(rhap_tests PRIVATE RHAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                              RHAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+                                         opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
+# Test data (support/data_dir.h, data/README.md): the repository's data/, and where the data sets
+# without a clear licence (ETH/UCY, THÖR) are looked for when $RHAP_DATA_DIR is not set.
+target_compile_definitions(
+  rhap_tests PRIVATE RHAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                     RHAP_DEFAULT_EXTERNAL_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(rhap_tests DISCOVERY_TIMEOUT 60)
 
 # Integration tests that drive the CLI (need the app and Debian's python3-scipy).

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rhap/core/error.h"
+#include "support/data_dir.h"
 #include "support/error_text.h"
 
 namespace rhap::io {
@@ -14,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kData = RHAP_SHARED_DATA_DIR;
+const std::string kData = test::repo_data_dir();
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "rhap_datasets_test";
@@ -135,13 +136,34 @@ TEST(SideFiles, PointsObstaclesHomography) {
   EXPECT_ERROR_HAS(read_homography(write_temp("h3.txt", "1 0 0\n1 0 0\n0 0 1\n")), "singular");
 }
 
-TEST(RealData, EthHotelAndSynthetic) {
-  const std::string dir = kData + "/eth_ucy/atlas_ndjson";
-  if (!fs::exists(dir + "/biwi_eth.ndjson")) GTEST_SKIP() << "shared data absent: " << dir;
+// The ATLAS synthetic scenes' obstacles and destinations and the benchmark's configs (data/).
+TEST(AtlasData, SyntheticObstaclesAndConfigs) {
+  const auto obstacles =
+      read_point_obstacles(kData + "/atlas_synthetic/test_point_obstacles_obstacles.txt");
+  EXPECT_EQ(obstacles.size(), 4u);
+  EXPECT_EQ(read_points(kData + "/atlas_synthetic/test_point_obstacles_destinations.txt").size(),
+            3u);
+  for (const char* name : {"atc", "eth", "hotel", "simulated_chasing", "test_traj", "thor1"}) {
+    const AtlasDatasetConfig c =
+        read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_" + name + ".yaml");
+    EXPECT_GT(c.frequency_hz, 0.0) << name;
+  }
+  const AtlasDatasetConfig eth =
+      read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_eth.yaml");
+  EXPECT_EQ(eth.name, "eth");
+  EXPECT_NEAR(eth.step_s(), 0.4, 1e-12);
+  const AtlasDatasetConfig thor =
+      read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_thor1.yaml");
+  EXPECT_NEAR(thor.step_s(), 0.4, 1e-12);  // 100 Hz downsampled by 40
+  EXPECT_TRUE(atlas_protocol(thor).downsample);
+}
+
+// ETH and Hotel (ATLAS ndjson copies) and the Social-GAN ETH file: not in the repository.
+TEST(RealData, EthHotel) {
+  const std::string dir = test::external_data_dir() + "/eth_ucy/atlas_ndjson";
+  SKIP_WITHOUT_EXTERNAL_DATA("ETH/UCY (ETH and Hotel in ATLAS ndjson)", dir + "/biwi_eth.ndjson");
   const AtlasDatasetConfig cfg =
       read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_eth.yaml");
-  EXPECT_EQ(cfg.name, "eth");
-  EXPECT_NEAR(cfg.step_s(), 0.4, 1e-12);
   const Dataset eth = read_atlas_ndjson(dir + "/biwi_eth.ndjson", cfg.frame_period_s());
   EXPECT_EQ(eth.tracks.size(), 360u);
   size_t rows = 0;
@@ -152,22 +174,9 @@ TEST(RealData, EthHotelAndSynthetic) {
   EXPECT_EQ(read_points(dir + "/destinations-eth.txt").size(), 4u);
   const Eigen::Matrix3d H = read_homography(dir + "/H-eth.txt");
   EXPECT_NEAR(H(0, 0), 2.81287e-02, 1e-9);
-  const Dataset sgan = read_eth_txt(kData + "/eth_ucy/sgan_txt/biwi_eth.txt", 0.04);
-  EXPECT_EQ(sgan.tracks.size(), 360u);
-  const auto obstacles =
-      read_point_obstacles(kData + "/atlas_synthetic/test_point_obstacles_obstacles.txt");
-  EXPECT_EQ(obstacles.size(), 4u);
-  EXPECT_EQ(read_points(kData + "/atlas_synthetic/test_point_obstacles_destinations.txt").size(),
-            3u);
-  for (const char* name : {"atc", "hotel", "simulated_chasing", "test_traj", "thor1"}) {
-    const AtlasDatasetConfig c =
-        read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_" + name + ".yaml");
-    EXPECT_GT(c.frequency_hz, 0.0) << name;
-  }
-  const AtlasDatasetConfig thor =
-      read_atlas_dataset_config(kData + "/atlas_cfg/dataset_config_thor1.yaml");
-  EXPECT_NEAR(thor.step_s(), 0.4, 1e-12);  // 100 Hz downsampled by 40
-  EXPECT_TRUE(atlas_protocol(thor).downsample);
+  const std::string sgan = test::external_data_dir() + "/eth_ucy/sgan_txt/biwi_eth.txt";
+  SKIP_WITHOUT_EXTERNAL_DATA("ETH/UCY (Social-GAN text files)", sgan);
+  EXPECT_EQ(read_eth_txt(sgan, 0.04).tracks.size(), 360u);
 }
 
 TEST(AtlasConfig, RejectsUnknownKeys) {

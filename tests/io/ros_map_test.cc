@@ -1,6 +1,6 @@
 // Tests for rhap::io ROS map_server maps: trinary/raw semantics, negate and thresholds, the
 // pixel-centre geometry, P5/P2/16-bit PGM and PNG images, every error case, a write/read round
-// trip and the real Oxford-IHM map from ../shared/data.
+// trip and the real Oxford-IHM map from data/.
 #include "rhap/io/ros_map.h"
 
 #include <gtest/gtest.h>
@@ -416,8 +416,7 @@ TEST_F(RosMapTest, PgmErrors) {
 }
 
 TEST_F(RosMapTest, OxfordIhmMap) {
-  const std::string p = std::string(RHAP_SHARED_DATA_DIR) + "/oxford_ihm_map/map.yaml";
-  if (!fs::exists(p)) GTEST_SKIP() << p << " is absent; skipping the Oxford-IHM map test";
+  const std::string p = std::string(RHAP_SOURCE_DIR) + "/data/oxford_ihm_map/map.yaml";
   const RosMap m = read_ros_map(p);
   EXPECT_EQ(m.occupancy.size(), Vec2i(256, 256));
   EXPECT_DOUBLE_EQ(m.resolution_m, 0.05);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include "rhap/core/error.h"
@@ -97,11 +96,6 @@ TEST(Baselines, BadInput) {
 // numpy.testing.assert_array_almost_equal(decimal=2) does (|Δ| < 1.5e-2).
 class AtlasReproduction : public ::testing::Test {
  protected:
-  void SetUp() override {
-    if (!std::filesystem::exists(data_ + "/atlas_synthetic/test_traj_data_test_traj.ndjson")) {
-      GTEST_SKIP() << "shared data absent: " << data_;
-    }
-  }
   std::vector<PredictionProblem> scenes(const std::string& config, const std::string& file) {
     const io::AtlasDatasetConfig cfg =
         io::read_atlas_dataset_config(data_ + "/atlas_cfg/" + config);
@@ -128,7 +122,7 @@ class AtlasReproduction : public ::testing::Test {
       }
     }
   }
-  const std::string data_ = RHAP_SHARED_DATA_DIR;
+  const std::string data_ = std::string(RHAP_SOURCE_DIR) + "/data";
 };
 
 TEST_F(AtlasReproduction, TestTrajScene32Cvm) {

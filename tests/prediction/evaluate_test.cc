@@ -10,6 +10,7 @@
 #include "rhap/core/error.h"
 #include "rhap/io/datasets.h"
 #include "rhap/prediction/baselines.h"
+#include "support/data_dir.h"
 
 namespace rhap::prediction {
 namespace {
@@ -129,11 +130,9 @@ TEST(Evaluate, BadInput) {
 // completeness rules leave few windows; the counts were cross-checked with an independent
 // re-implementation of ATLAS's extraction (frame-based, outside this repository).
 TEST(Evaluate, EthHotelCvmLvm) {
-  const std::string data = RHAP_SHARED_DATA_DIR;
-  const std::string dir = data + "/eth_ucy/atlas_ndjson";
-  if (!std::filesystem::exists(dir + "/biwi_eth.ndjson")) {
-    GTEST_SKIP() << "shared data absent: " << dir;
-  }
+  const std::string data = test::repo_data_dir();
+  const std::string dir = test::external_data_dir() + "/eth_ucy/atlas_ndjson";
+  SKIP_WITHOUT_EXTERNAL_DATA("ETH/UCY (ETH and Hotel in ATLAS ndjson)", dir + "/biwi_eth.ndjson");
   const CvmPredictor cvm;
   const LvmPredictor lvm;
   const AtlasCvmPredictor atlas_cvm;

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 
 #include "rhap/core/error.h"
@@ -300,10 +299,7 @@ TEST(Windows, ScoringSkipsContextPeople) {
 }
 
 TEST(Windows, SimulatedDatasetsWithAtlasDownsampling) {
-  const std::string data = RHAP_SHARED_DATA_DIR;
-  if (!std::filesystem::exists(data + "/atlas_synthetic/simulated_crossing.ndjson")) {
-    GTEST_SKIP() << "shared data absent: " << data;
-  }
+  const std::string data = std::string(RHAP_SOURCE_DIR) + "/data";
   const io::AtlasDatasetConfig cfg =
       io::read_atlas_dataset_config(data + "/atlas_cfg/dataset_config_simulated_crossing.yaml");
   const ProtocolParams p = io::atlas_protocol(cfg);

@@ -1,15 +1,17 @@
 #include "rhap/prediction/social_force.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "rhap/core/error.h"
 #include "rhap/distance/primitives.h"
 #include "rhap/io/datasets.h"
+#include "rhap/prediction/baselines.h"
 #include "rhap/prediction/protocol.h"
 
 namespace rhap::prediction {
@@ -34,7 +36,7 @@ void expect_near(const Vec2& a, const Vec2& b, double tol, const std::string& wh
   EXPECT_NEAR(a.y(), b.y(), tol) << what;
 }
 
-// --- ATLAS's own unit-test outputs (../shared/data/atlas_synthetic/EXPECTED.md) ---------------
+// --- ATLAS's own unit-test outputs (data/atlas_synthetic/EXPECTED.md) ------- ---------------
 // The observed windows are ATLAS's scene 32 of each file (observation 6, horizon 3) after its
 // processing (linear gap filling, 5-point moving average of whole tracks), as its Dataset class
 // produces them from the ndjson files; ATLAS's delta_T is 1 / `frequency` = 0.25 s.
@@ -107,12 +109,10 @@ TEST(SocialForce, ReproducesAtlasSofOnPointObstaclesScene32) {
 
 // The same two checks end to end: the ndjson read by io and cut by the ATLAS protocol.
 TEST(SocialForce, ReproducesAtlasSofThroughTheProtocol) {
-  const std::string data = RHAP_SHARED_DATA_DIR;
+  const std::string data = std::string(RHAP_SOURCE_DIR) + "/data";
   const std::string traj = data + "/atlas_synthetic/test_traj_data_test_traj.ndjson";
   const std::string pts =
       data + "/atlas_synthetic/test_point_obstacles_test_point_obstacles.ndjson";
-  if (!std::filesystem::exists(traj) || !std::filesystem::exists(pts))
-    GTEST_SKIP() << "shared data absent: " << data;
   const ProtocolParams protocol = ProtocolParams::atlas_test();
   // ATLAS frequency 4, annotation interval 2: a file frame is 1/8 s, a step 0.25 s.
   const auto a = extract_problems(io::read_atlas_ndjson(traj, 0.125), protocol);
@@ -335,6 +335,67 @@ TEST(SocialForce, PresetsHoldTheConfigValues) {
   EXPECT_EQ(KaraParams::thor_tuned().obstacle_scale, 48.65617142806604);
   EXPECT_EQ(SofParams::atlas_default().ao, 518.0);
   EXPECT_EQ(KaraParams::atlas_default().N, 4);
+}
+
+// Every preset equals ATLAS's method configs (data/atlas_cfg/method_config_*.yaml): `default` for
+// atlas_default(), `optimal: thor1` / `thor3` for thor_tuned() / thor3_tuned().
+TEST(SocialForce, PresetsEqualTheAtlasMethodConfigs) {
+  const std::string cfg = std::string(RHAP_SOURCE_DIR) + "/data/atlas_cfg/method_config_";
+  const auto common = [](const YAML::Node& d, const SocialForceCommon& c, const std::string& m) {
+    EXPECT_EQ(c.mass_kg, d["m"].as<double>()) << m;
+    EXPECT_EQ(c.relaxation_time_s, d["tau"].as<double>()) << m;
+    EXPECT_EQ(c.person_radius_m, d["r_i"].as<double>()) << m;
+    EXPECT_EQ(c.pair_radius_m, d["r_ij"].as<double>()) << m;
+    EXPECT_EQ(c.future_horizon_steps, d["future_horizon"].as<int>()) << m;
+  };
+  const YAML::Node sof = YAML::LoadFile(cfg + "sof.yaml")["param"];
+  const auto check_sof = [](const YAML::Node& n, const SofParams& p, const std::string& m) {
+    EXPECT_EQ(p.K, n["K"].as<double>()) << m;
+    EXPECT_EQ(p.Ko, n["Ko"].as<double>()) << m;
+    EXPECT_EQ(p.a, n["a"].as<double>()) << m;
+    EXPECT_EQ(p.ao, n["ao"].as<double>()) << m;
+    EXPECT_EQ(p.b, n["b"].as<double>()) << m;
+    EXPECT_EQ(p.bo, n["bo"].as<double>()) << m;
+  };
+  check_sof(sof["default"], SofParams::atlas_default(), "sof default");
+  EXPECT_EQ(SofParams::atlas_default().anisotropy_lambda,
+            sof["default"]["sf_anisotropic_lambda"].as<double>());
+  EXPECT_EQ(SofParams::atlas_default().common.v0_sigma_steps, sof["meta"]["v0_sigma"].as<double>());
+  common(sof["default"], SofParams::atlas_default().common, "sof");
+  check_sof(sof["optimal"]["thor1"], SofParams::thor_tuned(), "sof thor1");
+  check_sof(sof["optimal"]["thor3"], SofParams::thor3_tuned(), "sof thor3");
+
+  const YAML::Node zan = YAML::LoadFile(cfg + "zan.yaml")["param"];
+  const auto check_zan = [](const YAML::Node& n, const ZanParams& p, const std::string& m) {
+    EXPECT_EQ(p.K, n["K"].as<double>()) << m;
+    EXPECT_EQ(p.Ko, n["Ko"].as<double>()) << m;
+    EXPECT_EQ(p.a_z, n["a_z"].as<double>()) << m;
+    EXPECT_EQ(p.a_zo, n["a_zo"].as<double>()) << m;
+    EXPECT_EQ(p.b_z, n["b_z"].as<double>()) << m;
+    EXPECT_EQ(p.b_zo, n["b_zo"].as<double>()) << m;
+  };
+  check_zan(zan["default"], ZanParams::atlas_default(), "zan default");
+  common(zan["default"], ZanParams::atlas_default().common, "zan");
+  check_zan(zan["optimal"]["thor1"], ZanParams::thor_tuned(), "zan thor1");
+  check_zan(zan["optimal"]["thor3"], ZanParams::thor3_tuned(), "zan thor3");
+
+  const YAML::Node kara = YAML::LoadFile(cfg + "kara.yaml")["param"];
+  const auto check_kara = [](const YAML::Node& n, const KaraParams& p, const std::string& m) {
+    EXPECT_EQ(p.d_max_offset_m, n["d_max"].as<double>()) << m;
+    EXPECT_EQ(p.d_mid_offset_m, n["d_mid"].as<double>()) << m;
+    EXPECT_EQ(p.d_min_m, n["d_min"].as<double>()) << m;
+    EXPECT_EQ(p.k, n["k"].as<double>()) << m;
+    EXPECT_EQ(p.obstacle_scale, n["kara_scale"].as<double>()) << m;
+  };
+  check_kara(kara["default"], KaraParams::atlas_default(), "kara default");
+  EXPECT_EQ(KaraParams::atlas_default().N, kara["default"]["N"].as<int>());
+  EXPECT_EQ(KaraParams::atlas_default().safe_distance_m, kara["default"]["safe_di"].as<double>());
+  common(kara["default"], KaraParams::atlas_default().common, "kara");
+  check_kara(kara["optimal"]["thor1"], KaraParams::thor_tuned(), "kara thor1");
+  check_kara(kara["optimal"]["thor3"], KaraParams::thor3_tuned(), "kara thor3");
+
+  const YAML::Node cvm = YAML::LoadFile(cfg + "cvm.yaml")["param"];
+  EXPECT_EQ(AtlasCvmParams{}.v0_sigma, cvm["meta"]["v0_sigma"].as<double>());
 }
 
 TEST(SocialForce, SubstepsConverge) {

@@ -1,6 +1,6 @@
-// The property checks every RobotModel passes (DESIGN.md "Tests"): analytic sphere Jacobians
-// against central differences at seeded random configurations, sizes and counts, and rejection of
-// wrong-size or non-finite q.
+// The property checks every RobotModel passes (docs/architecture.md, "How to add"): analytic sphere
+// Jacobians against central differences at seeded random configurations, sizes and counts, and
+// rejection of wrong-size or non-finite q.
 #include <gtest/gtest.h>
 
 #include <cmath>

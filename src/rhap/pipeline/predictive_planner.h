@@ -1,5 +1,5 @@
 #pragma once
-// The integrated framework's cycle (paper Fig. flowchart; DESIGN.md `pipeline`): person
+// The integrated framework's cycle (paper Fig. flowchart; docs/architecture.md "One cycle"): person
 // observations → tracks → predictions (none | CVM | the paper's GP predictor) → predicted
 // composite fields d(p, t) = min(static SDF, person cylinders at their predicted positions at t) →
 // the receding-horizon planner. Knows nothing of simulation: the simulator, or a robot driver,

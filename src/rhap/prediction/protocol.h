@@ -1,5 +1,5 @@
 #pragma once
-// The ATLAS evaluation protocol (shared/data/README.md, "How the ATLAS benchmark evaluates"):
+// The ATLAS evaluation protocol (data/README.md, "How the ATLAS benchmark evaluates"):
 // raw tracks → a common step grid t_k = t₀ + k·step → gaps ≤ max_gap filled linearly → each
 // continuous segment smoothed → one window per stride: `observation_steps` observed samples and a
 // ground-truth future, kept only when everyone seen in the observation is complete.

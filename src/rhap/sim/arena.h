@@ -1,6 +1,6 @@
 #pragma once
 // Built-in worlds. The Oxford-IHM-like arena: the enclosed room of the authors' released map
-// (shared/data/oxford_ihm_map: interior x ∈ [−2.6, 2.0], y ∈ [−3.2, 4.0] m, 4.6 × 7.2 m, cf. the
+// (data/oxford_ihm_map: interior x ∈ [−2.6, 2.0], y ∈ [−3.2, 4.0] m, 4.6 × 7.2 m, cf. the
 // paper's 7.1 × 4.2 m arena) redrawn as walls and furniture: a door at the top (x ∈ [−0.3, 0.7])
 // into a closed vestibule, an opening at the lower right into a closed alcove, a sofa and a shelf
 // on the left, a cabinet and a round table in the middle. Goals: the four-goal set of the authors'
