@@ -1,8 +1,11 @@
 # rhap: two commands on a fresh Debian 12 machine.
-#   make run    install missing Debian packages, build (Release), run the main demo
-#   make test   install missing Debian packages, build, run the unit and integration tests
-# Other targets: build, models (the dnn segmentation models, docs/models.md), test-asan (ASan+UBSan
-# unit tests), install-check, bench, format, clean.
+#   make run    install missing Debian packages, build the library and the CLI (Release), run the
+#               main demo
+#   make test   install missing Debian packages, build everything but the benchmarks, run the unit
+#               and integration tests
+# Other targets: cli (the library and the CLI only), build (also the tests, the driver and the dnn
+# models, docs/models.md), models, demo, test-asan (ASan+UBSan unit tests), install-check, bench
+# (builds the benchmarks too), format, clean.
 
 BUILD    ?= build
 ASAN     ?= build-asan
@@ -19,7 +22,7 @@ DEB_PACKAGES = build-essential cmake pkg-config libeigen3-dev libomp-dev libopen
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 RHAP := $(BUILD)/bin/rhap
 
-.PHONY: all deps models configure build run demo test test-asan install-check bench format clean
+.PHONY: all deps models configure cli build run demo test test-asan install-check bench format clean
 
 all: build
 
@@ -68,15 +71,21 @@ $(BUILD)/CMakeCache.txt:
 
 configure: deps $(BUILD)/CMakeCache.txt
 
+# The library and the command-line tool only: what `make run` and `make demo` need (neither uses
+# the dnn models).
+cli: configure
+	cmake --build $(BUILD) -j $(JOBS) --target rhap_cli
+
+# The default CMake build: the library, the CLI, the driver and the tests (not the benchmarks).
 build: configure models
 	cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+run: cli
 	mkdir -p out
 	$(RHAP) sim --all --method all --seeds 3 --html out/replay.html --plot out/outcome.png
 	@echo "replay: out/replay.html (open it in a browser)"
 
-demo: build
+demo: cli
 	$(RHAP) demo --out out
 
 test: build
@@ -97,7 +106,8 @@ install-check: build
 	cmake --build $(BUILD)/consumer -j $(JOBS)
 	$(BUILD)/consumer/rhap_consumer
 
-bench: build
+bench: cli
+	cmake --build $(BUILD) -j $(JOBS) --target rhap_benchmarks
 	$(RHAP) bench distance
 
 format:

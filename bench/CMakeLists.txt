@@ -22,12 +22,17 @@ else()
   message(STATUS "rhap: Ceres not found; `rhap bench plan` runs without its Ceres rows")
 endif()
 
+# The Google Benchmark programs are not part of the default build (`all`): `make bench` builds
+# them through `rhap_benchmarks` (`cmake --build build --target rhap_benchmarks`; empty when
+# RHAP_BUILD_BENCH is off).
+add_custom_target(rhap_benchmarks)
 if(RHAP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB RHAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
   foreach(src ${RHAP_BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
+    add_executable(${name} EXCLUDE_FROM_ALL ${src})
+    add_dependencies(rhap_benchmarks ${name})
     target_link_libraries(${name} PRIVATE rhap rhap_baselines rhap_options benchmark::benchmark_main)
     if(Ceres_FOUND)
       target_link_libraries(${name} PRIVATE Ceres::ceres)
