@@ -20,6 +20,7 @@
 #include "commands.h"
 #include "config_sections.h"
 #include "dataset_input.h"
+#include "json_file.h"
 #include "parse_vector.h"
 #include "plot.h"
 #include "rhap/core/error.h"
@@ -29,6 +30,7 @@
 #include "rhap/prediction/geodesic.h"
 #include "rhap/prediction/gp_predictor.h"
 #include "rhap/prediction/registry.h"
+#include "shard_option.h"
 
 namespace rhap::cli {
 namespace {
@@ -105,17 +107,6 @@ std::unique_ptr<Predictor> make_method(const std::string& m, const EvalOptions& 
   choice.rhap = gp_params(o);
   choice.social_force = o.sf_params;
   return make_predictor(m, choice);
-}
-
-std::pair<int, int> parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  check(slash != std::string::npos, "--shard", "'" + s + "' must be k/N, e.g. 0/4");
-  const std::vector<double> k = parse_numbers(s.substr(0, slash), "--shard");
-  const std::vector<double> n = parse_numbers(s.substr(slash + 1), "--shard");
-  check(k.size() == 1 && n.size() == 1 && k[0] == std::floor(k[0]) && n[0] == std::floor(n[0]) &&
-            n[0] >= 1 && k[0] >= 0 && k[0] < n[0],
-        "--shard", "'" + s + "' must be k/N with 0 <= k < N");
-  return {static_cast<int>(k[0]), static_cast<int>(n[0])};
 }
 
 nlohmann::json rows_json(const EvaluationTable& t) {
@@ -359,12 +350,7 @@ int run_eval(EvalOptions o) {
     goals.push_back(
         {{"x_m", in.goals_m[k].x()}, {"y_m", in.goals_m[k].y()}, {"prior", in.goal_prior[k]}});
   print_table(table, o.json, "goals", goals);
-  if (!o.out.empty()) {
-    std::ofstream f(o.out);
-    check(f.good(), o.out, "cannot open for writing");
-    f << nlohmann::json(table).dump(1) << "\n";
-    check(f.good(), o.out, "write failed");
-  }
+  if (!o.out.empty()) write_json_file(o.out, nlohmann::json(table));
   if (!o.plot.empty()) plot_table(o.plot, table);
   if (o.diagnose || o.plot_worst > 0 || !o.diagnose_rows.empty())
     run_diagnosis(o, in, protocol, params);
@@ -374,14 +360,7 @@ int run_eval(EvalOptions o) {
 int run_merge(const std::vector<std::string>& files, bool json, const std::string& plot) {
   std::vector<EvaluationTable> shards;
   for (const std::string& path : files) {
-    std::ifstream f(path);
-    check(f.good(), path, "cannot open");
-    nlohmann::json j;
-    try {
-      f >> j;
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(path + ": not JSON: " + e.what());
-    }
+    const nlohmann::json j = read_json_file(path);
     // Accept both `--out` files and `--json` output (the table under "table").
     const nlohmann::json& t = j.contains("table") ? j.at("table") : j;
     try {

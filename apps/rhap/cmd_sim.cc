@@ -1,6 +1,9 @@
 // rhap sim --scenario NAME|FILE | --all  [--method none|cvm|rhap|true-future|all] [--seeds N]
 //          [--people yield-late|give-way|ignore] [--json] [--html OUT.html] [--plot OUT.png]
-// The paper's experiments in simulation: a method × metric table per scenario over seeds.
+//          [--shard k/N --out PART.json]
+// rhap sim merge PART.json… [--json] [--html OUT.html] [--plot OUT.png]
+// The paper's experiments in simulation: a method × metric table per scenario over seeds; a
+// shard runs every N-th episode of the grid, and merging the N parts gives the single run's output.
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -13,6 +16,7 @@
 #include "bar_plot.h"
 #include "commands.h"
 #include "config_sections.h"
+#include "json_file.h"
 #include "output_path.h"
 #include "replay_html.h"
 #include "rhap/core/error.h"
@@ -21,7 +25,10 @@
 #include "rhap/io/scenario.h"
 #include "rhap/perception/segmenter.h"
 #include "rhap/sim/episode.h"
+#include "rhap/sim/episode_mcap.h"
 #include "rhap/sim/experiment.h"
+#include "rhap/sim/experiment_part.h"
+#include "shard_option.h"
 
 namespace rhap::cli {
 namespace {
@@ -50,7 +57,10 @@ struct SimOptions {
   std::string record_frames;  // rgbd, one run: write its camera frames here
   std::string config;         // receding_horizon and predictor sections
   std::string html;
+  std::string mcap;          // MCAP file(s) for Foxglove of the recorded runs
   std::string scenario_dir;  // empty: sim::scenario_dirs()
+  std::string shard;         // "k/N": run every N-th episode, write it to `out`
+  std::string out;
 };
 
 // Collisions and forced yields per method per scenario, as grouped bars.
@@ -77,6 +87,52 @@ void write_outcome_plot(const std::string& path, const std::vector<sim::RunSumma
   write_bar_charts(path, {collisions, yields});
 }
 
+// The table (or JSON), the outcome plot and the replay of a whole experiment.
+int print_experiment(const sim::ExperimentResult& result, const sim::ExperimentParams& ep,
+                     const SimOptions& o) {
+  if (o.json) {
+    std::cout << sim::to_json(result, ep).dump(2) << "\n";
+  } else {
+    std::cout << sim::format_table(result, ep);
+  }
+  if (!o.plot.empty()) {
+    write_outcome_plot(o.plot, result.rows, sim::to_string(ep.episode.people));
+    std::cerr << "rhap sim: wrote " << o.plot << "\n";
+  }
+  nlohmann::json summary = nlohmann::json::array();
+  for (const sim::RunSummary& r : result.rows) summary.push_back(r.json(true));
+  if (!o.html.empty()) {
+    write_replay_html(o.html, ep.scenarios, result.recorded, summary);
+    std::cerr << "rhap sim: wrote " << o.html << "\n";
+  }
+  if (!o.mcap.empty()) {
+    sim::SimMcapParams mp;
+    mp.planning_person_radius_m = ep.episode.planning_person_radius_m;
+    mp.radius_growth_mps = ep.episode.radius_growth_mps;
+    mp.camera_images = std::count(ep.sensings.begin(), ep.sensings.end(), sim::Sensing::kRgbd) > 0;
+    for (const std::string& f :
+         sim::write_sim_mcap(o.mcap, ep.scenarios, result.recorded, summary, mp))
+      std::cerr << "rhap sim: wrote " << f << "\n";
+  }
+  return 0;
+}
+
+// One shard of the grid to --out (a partial table would mislead: `rhap sim merge` prints it).
+int run_shard(const SimOptions& o, const sim::ExperimentParams& ep) {
+  const auto [k, n] = parse_shard(o.shard.empty() ? "0/1" : o.shard);
+  check(!o.out.empty(), "--shard", "needs --out PART.json (merge the parts with rhap sim merge)");
+  check(o.plot.empty() && !o.json, "--shard",
+        "writes only --out; --plot and --json belong to rhap sim merge");
+  check_output_folder(o.out, "--out");
+  Stopwatch clock;
+  const sim::ExperimentShard shard = sim::run_experiment_shard(ep, k, n);
+  write_json_file(o.out, sim::shard_to_json(shard, ep));
+  std::cerr << "\nrhap sim: shard " << k << "/" << n << ": " << shard.runs.size() << " of "
+            << shard.tasks << " runs in " << clock.elapsed_ms() / 1000.0 << " s, wrote " << o.out
+            << "\n";
+  return 0;
+}
+
 int run_sim(const SimOptions& o) {
   std::vector<std::string> names = o.scenarios;
   if (o.all) names = sim::paper_scenarios();
@@ -87,7 +143,11 @@ int run_sim(const SimOptions& o) {
     modes = {pipeline::PredictionMode::kNone, pipeline::PredictionMode::kCvm,
              pipeline::PredictionMode::kRhap, pipeline::PredictionMode::kTrueFuture};
   } else {
-    modes = {pipeline::parse_prediction_mode(o.method)};
+    for (size_t a = 0; a <= o.method.size();) {  // a comma-separated list
+      const size_t b = std::min(o.method.find(',', a), o.method.size());
+      modes.push_back(pipeline::parse_prediction_mode(o.method.substr(a, b - a)));
+      a = b + 1;
+    }
   }
   std::vector<io::Scenario> scenarios;
   const std::vector<std::string> dirs =
@@ -109,6 +169,7 @@ int run_sim(const SimOptions& o) {
   check(std::isfinite(o.camera_hz) && o.camera_hz > 0, "--camera-hz", "must be > 0");
   check_output_folder(o.html, "--html");
   check_output_folder(o.plot, "--plot");
+  check_output_folder(o.mcap, "--mcap");
   sim::ExperimentParams ep;
   ep.scenarios = scenarios;
   ep.modes = modes;
@@ -120,7 +181,7 @@ int run_sim(const SimOptions& o) {
   ep.seeds = o.seeds;
   ep.first_seed = o.first_seed;
   ep.jobs = o.jobs;
-  ep.record_first_seed = !o.html.empty();
+  ep.record_first_seed = !o.html.empty() || !o.mcap.empty();
   ep.record_frames_dir = o.record_frames;
   sim::EpisodeParams& e = ep.episode;
   e.people = people;
@@ -152,24 +213,28 @@ int run_sim(const SimOptions& o) {
               << (r.metrics.collisions ? "COLLISION" : "no collision") << ", "
               << (r.metrics.goal_reached ? "goal" : "no goal") << ")        " << std::flush;
   };
+  if (!o.shard.empty() || !o.out.empty()) return run_shard(o, ep);
   const sim::ExperimentResult result = sim::run_experiment(ep);
   std::cerr << "\nrhap sim: " << result.runs.size() << " runs in " << result.wall_s << " s\n";
-  if (o.json) {
-    std::cout << sim::to_json(result, ep).dump(2) << "\n";
-  } else {
-    std::cout << sim::format_table(result, ep);
+  return print_experiment(result, ep, o);
+}
+
+// The run's outputs from merged shards, as the single run writes them.
+int run_merge(const std::vector<std::string>& files, const SimOptions& o) {
+  check_output_folder(o.html, "--html");
+  check_output_folder(o.plot, "--plot");
+  std::vector<nlohmann::json> parts;
+  for (const std::string& f : files) parts.push_back(read_json_file(f));
+  sim::MergedExperiment merged = sim::merge_shards(parts, files);
+  check_output_folder(o.mcap, "--mcap");
+  if (!o.html.empty() || !o.mcap.empty()) {
+    check(merged.params.record_first_seed, o.html.empty() ? "--mcap" : "--html",
+          "the shards kept no replay frames: run them with --html or --mcap too (any path)");
+    sim::load_scenarios(&merged);
   }
-  if (!o.plot.empty()) {
-    write_outcome_plot(o.plot, result.rows, sim::to_string(people));
-    std::cerr << "rhap sim: wrote " << o.plot << "\n";
-  }
-  if (!o.html.empty()) {
-    nlohmann::json summary = nlohmann::json::array();
-    for (const sim::RunSummary& r : result.rows) summary.push_back(r.json(true));
-    write_replay_html(o.html, scenarios, result.recorded, summary);
-    std::cerr << "rhap sim: wrote " << o.html << "\n";
-  }
-  return 0;
+  std::cerr << "rhap sim merge: " << merged.result.runs.size() << " runs from " << files.size()
+            << " shards\n";
+  return print_experiment(merged.result, merged.params, o);
 }
 
 }  // namespace
@@ -184,7 +249,8 @@ Command add_sim(CLI::App& root) {
   app->add_flag("--all", o->all, "run all five scenarios");
   app->add_option("--method", o->method,
                   "none, cvm, rhap, true-future (the planner is handed the people's true "
-                  "unobstructed futures: the bound of prediction) or all")
+                  "unobstructed futures: the bound of prediction), a comma-separated list of "
+                  "them, or all")
       ->default_val("all");
   app->add_option("--seeds", o->seeds, "runs per scenario and method")->default_val(5);
   app->add_option("--first-seed", o->first_seed, "seed of the first run")->default_val(0);
@@ -237,7 +303,22 @@ Command add_sim(CLI::App& root) {
                   "settings, applied last (rhap config defaults)");
   app->add_flag("--json", o->json, "print JSON rows (scenario, method, collisions, …)");
   app->add_option("--html", o->html, "write a self-contained replay of seed 0 of each run");
-  return {app, [o] { return run_sim(*o); }};
+  app->add_option("--mcap", o->mcap,
+                  "write seed 0 of each run as an MCAP file for Foxglove (several runs: "
+                  "OUT-<scenario>-<method>-<seed>.mcap; docs/mcap.md)");
+  app->add_option("--shard", o->shard,
+                  "run only episodes k, k+N, … of the grid (k/N; needs --out; combine the parts "
+                  "with rhap sim merge)");
+  app->add_option("--out", o->out, "write this run's episodes, mergeable, to this JSON file");
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* merge = app->add_subcommand(
+      "merge", "Combine `rhap sim --shard k/N --out PART.json` parts into the single run's output");
+  merge->add_option("parts", *files, "the N parts, any order")->required();
+  merge->add_flag("--json", o->json, "print JSON rows, as rhap sim --json");
+  merge->add_option("--html", o->html, "write the replay (the parts must have kept frames)");
+  merge->add_option("--plot", o->plot, "write the PNG of collisions and forced yields");
+  merge->add_option("--mcap", o->mcap, "write the MCAP file(s) (the parts must have kept frames)");
+  return {app, [o, files, merge] { return merge->parsed() ? run_merge(*files, *o) : run_sim(*o); }};
 }
 
 }  // namespace rhap::cli

@@ -28,6 +28,7 @@ Command add_predict(CLI::App& root);
 Command add_dataset(CLI::App& root);
 Command add_goals(CLI::App& root);
 Command add_sim(CLI::App& root);
+Command add_sweep(CLI::App& root);
 Command add_perceive(CLI::App& root);
 Command add_config(CLI::App& root);
 

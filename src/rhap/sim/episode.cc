@@ -5,6 +5,7 @@
 #include <deque>
 #include <functional>
 #include <random>
+#include <utility>
 
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
@@ -411,6 +412,51 @@ class PositionSensing {
 };
 
 }  // namespace
+
+void EpisodeParams::validate(const std::string& where) const {
+  check(backend == "truth" || backend == "dnn" || backend == "hog", where + ".backend",
+        "'" + backend + "' must be truth, dnn or hog");
+  check_positive(camera_hz, where, "camera_hz");
+  check(detect_every >= 1, where, "detect_every must be >= 1");
+  check_positive(control_dt_s, where, "control_dt_s");
+  check_non_negative(perception_noise_m, where, "perception_noise_m");
+  check_non_negative(perception_latency_s, where, "perception_latency_s");
+  check(perception_dropout >= 0 && perception_dropout < 1, where,
+        "perception_dropout must be in [0, 1)");
+  check_positive(base_check_hz, where, "base_check_hz");
+  check_positive(whole_body_check_hz, where, "whole_body_check_hz");
+  check(std::isfinite(yield_distance_m) && yield_distance_m > 0.05, where,
+        "yield_distance_m must be > 0.05 m (the stopping distance)");
+  check(candidates >= 1, where, "candidates must be >= 1");
+  check(candidate_threads >= 0, where, "candidate_threads must be >= 0 (0: OpenMP setting)");
+  check_positive(planning_person_radius_m, where, "planning_person_radius_m");
+  check_non_negative(radius_growth_mps, where, "radius_growth_mps");
+  speed_prior.validate(where);
+  check_positive(robot_footprint_m, where, "robot_footprint_m");
+  check_positive(record_period_s, where, "record_period_s");
+}
+
+const std::vector<std::string>& EpisodeConfig::section_names() {
+  static const std::vector<std::string> names = {"receding_horizon", "predictor", "composite",
+                                                 "tracks",           "walkers",   "perception",
+                                                 "static_map"};
+  return names;
+}
+
+const ParamTree* EpisodeConfig::section(const std::string& name) const {
+  if (name == "receding_horizon") return &receding_horizon;
+  if (name == "predictor") return &predictor;
+  if (name == "composite") return &composite;
+  if (name == "tracks") return &tracks;
+  if (name == "walkers") return &walkers;
+  if (name == "perception") return &perception;
+  if (name == "static_map") return &static_map;
+  return nullptr;
+}
+
+ParamTree* EpisodeConfig::section(const std::string& name) {
+  return const_cast<ParamTree*>(std::as_const(*this).section(name));
+}
 
 void EpisodeConfig::check() const {
   // Each section onto the closed loop's defaults; a value the section's validate() refuses is

@@ -40,6 +40,11 @@ struct EpisodeConfig {
   // Applies every section onto the closed loop's defaults and validates them: rhap::Error naming
   // source, section and key (call before any run).
   void check() const;
+  // The sections by name (receding_horizon … static_map), and the one called `name` (null for
+  // another name).
+  static const std::vector<std::string>& section_names();
+  ParamTree* section(const std::string& name);
+  const ParamTree* section(const std::string& name) const;
 };
 
 struct EpisodeParams {
@@ -89,6 +94,8 @@ struct EpisodeParams {
   EpisodeConfig config;  // a parameter file's sections, applied last
   double record_period_s = 0.2;
 
+  // Throws rhap::Error naming `where` and the field (config sections: EpisodeConfig::check).
+  void validate(const std::string& where = "episode") const;
   // Left out: the camera log folder (an output path) and config (parameter trees, not values).
   template <class V>
   void visit(V& v) {

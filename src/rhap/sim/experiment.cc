@@ -49,61 +49,77 @@ void ExperimentParams::validate() const {
   check(!modes.empty() && !sensings.empty(), where, "no methods or no sensing");
   check(seeds >= 1, where, "seeds must be >= 1");
   check(jobs >= 0, where, "jobs must be >= 0 (0 = all cores)");
+  episode.validate();
   if (!record_frames_dir.empty())
     check(std::count(sensings.begin(), sensings.end(), Sensing::kRgbd) == 1 &&
               scenarios.size() == 1 && modes.size() == 1 && seeds == 1,
           "--record-frames", "needs --sensing rgbd and exactly one scenario, method and seed");
 }
 
-ExperimentResult run_experiment(const ExperimentParams& params) {
-  params.validate();
-  Stopwatch clock;
-  struct Task {
-    size_t scenario;
-    pipeline::PredictionMode mode;
-    Sensing sensing;
-    int k;
-  };
-  std::vector<Task> tasks;
+std::vector<ExperimentTask> experiment_tasks(const ExperimentParams& params) {
+  std::vector<ExperimentTask> tasks;
   for (size_t i = 0; i < params.scenarios.size(); ++i)
     for (pipeline::PredictionMode mode : params.modes)
       for (Sensing sensing : params.sensings)
         for (int k = 0; k < params.seeds; ++k) tasks.push_back({i, mode, sensing, k});
-  const int total = static_cast<int>(tasks.size());
-  std::vector<EpisodeResult> results(tasks.size());
+  return tasks;
+}
+
+ExperimentShard run_experiment_shard(const ExperimentParams& params, int index, int count) {
+  params.validate();
+  check(count >= 1 && index >= 0 && index < count, "--shard",
+        std::to_string(index) + "/" + std::to_string(count) + " must be k/N with 0 <= k < N");
+  const std::vector<ExperimentTask> grid = experiment_tasks(params);
+  std::vector<int> mine;
+  for (int t = index; t < static_cast<int>(grid.size()); t += count) mine.push_back(t);
+  const int total = static_cast<int>(mine.size());
+  std::vector<EpisodeResult> results(mine.size());
   std::atomic<size_t> next{0};
   std::mutex report;
   std::exception_ptr failure;
   int done = 0;
   const auto worker = [&] {
-    for (size_t t = next++; t < tasks.size(); t = next++) {
-      const Task& task = tasks[t];
+    for (size_t i = next++; i < mine.size(); i = next++) {
+      const ExperimentTask& task = grid[mine[i]];
       EpisodeParams ep = params.episode;
       ep.record = params.record_first_seed && task.k == 0;
       ep.sensing = task.sensing;
       ep.record_frames_dir = task.sensing == Sensing::kRgbd ? params.record_frames_dir : "";
       try {
-        results[t] = run_episode(params.scenarios[task.scenario], task.mode,
+        results[i] = run_episode(params.scenarios[task.scenario], task.mode,
                                  static_cast<uint64_t>(params.first_seed + task.k), ep);
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
-        next = tasks.size();
+        next = mine.size();
         return;
       }
       std::lock_guard<std::mutex> lock(report);
       ++done;
-      if (params.progress) params.progress(results[t], task.sensing, done, total);
+      if (params.progress) params.progress(results[i], task.sensing, done, total);
     }
   };
-  const int jobs = std::max(1, std::min<int>(params.jobs > 0 ? params.jobs : num_threads(), total));
+  const int jobs =
+      std::max(1, std::min<int>(params.jobs > 0 ? params.jobs : num_threads(), std::max(1, total)));
   ScopedThreads one_thread_each(1);  // the runs are the parallelism
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
+  ExperimentShard shard;
+  shard.index = index;
+  shard.count = count;
+  shard.tasks = static_cast<int>(grid.size());
+  for (size_t i = 0; i < mine.size(); ++i) shard.runs.emplace_back(mine[i], std::move(results[i]));
+  return shard;
+}
 
+ExperimentResult aggregate_experiment(const ExperimentParams& params,
+                                      std::vector<EpisodeResult> results) {
+  const std::vector<ExperimentTask> tasks = experiment_tasks(params);
+  check(results.size() == tasks.size(), "aggregate_experiment",
+        std::to_string(results.size()) + " runs for a grid of " + std::to_string(tasks.size()));
   ExperimentResult out;
   for (size_t t = 0; t < tasks.size(); ++t) {
     EpisodeResult& r = results[t];
@@ -122,6 +138,15 @@ ExperimentResult run_experiment(const ExperimentParams& params) {
     out.runs.push_back(std::move(run));
     if (!r.frames.empty()) out.recorded.push_back(std::move(r));
   }
+  return out;
+}
+
+ExperimentResult run_experiment(const ExperimentParams& params) {
+  Stopwatch clock;
+  ExperimentShard all = run_experiment_shard(params, 0, 1);
+  std::vector<EpisodeResult> results;
+  for (auto& [t, run] : all.runs) results.push_back(std::move(run));
+  ExperimentResult out = aggregate_experiment(params, std::move(results));
   out.wall_s = clock.elapsed_ms() / 1000.0;
   return out;
 }

@@ -59,6 +59,29 @@ struct ExperimentResult {
 // Throws rhap::Error for bad parameters, and rethrows the first run's error (naming the scenario).
 ExperimentResult run_experiment(const ExperimentParams& params);
 
+// One run of the grid: the scenario's index, the method, the sensing and the seed's offset k
+// (seed first_seed + k).
+struct ExperimentTask {
+  size_t scenario = 0;
+  pipeline::PredictionMode mode = pipeline::PredictionMode::kRhap;
+  Sensing sensing = Sensing::kOracle;
+  int k = 0;
+};
+// The grid in its order: scenarios, then methods, then sensings, then seeds.
+std::vector<ExperimentTask> experiment_tasks(const ExperimentParams& params);
+
+// Shard `index` of `count` of an experiment: the runs of tasks index, index + count, … Each run
+// depends only on its task (its seed), never on the shard, the count or the thread count.
+struct ExperimentShard {
+  int index = 0, count = 1;
+  int tasks = 0;                                    // runs in the whole grid
+  std::vector<std::pair<int, EpisodeResult>> runs;  // (task index, its run), ascending
+};
+ExperimentShard run_experiment_shard(const ExperimentParams& params, int index, int count);
+// The whole grid's rows, runs and recordings from every task's run (results[t] for task t).
+ExperimentResult aggregate_experiment(const ExperimentParams& params,
+                                      std::vector<EpisodeResult> results);
+
 // {"seeds", "people", "rows": [RunSummary::json(true)…], "runs": […]}.
 nlohmann::json to_json(const ExperimentResult& result, const ExperimentParams& params);
 // The method × metric table per scenario, as `rhap sim` prints it.

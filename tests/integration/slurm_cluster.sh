@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# A real Slurm: a one-node cluster on localhost (munged, slurmctld, slurmd with two CPUs, from a
+# generated slurm.conf in a temporary folder) runs tools/slurm/'s job arrays for a small sweep and
+# a sharded simulation (4 tasks each) with their dependent merge jobs; the merged results must
+# equal the single-process ones. Stops the daemons it started. Skips (77) only where Debian's
+# slurm-wlm / munge are not installed or the daemons cannot start, saying why.
+set -uo pipefail
+rhap=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+root=$(cd "$(dirname "$0")/../.." && pwd)
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+fail=0
+source "$(dirname "$0")/lib.bash"
+for tool in munged slurmctld slurmd sbatch squeue scontrol; do
+  command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed (apt-get install slurm-wlm munge)"; exit 77; }
+done
+dir=$(mktemp -d); chmod 755 "$dir"  # munged wants its socket reachable by all
+pids=()
+stop() {
+  [ -n "${SLURM_CONF:-}" ] && timeout 10 scontrol shutdown >/dev/null 2>&1
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
+  sleep 1
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
+  rm -rf "$dir"
+}
+trap stop EXIT
+skip() { echo "SKIP: $1"; for f in "$dir"/*.log; do echo "--- $f"; tail -5 "$f"; done; exit 77; }
+
+# munge: a fresh key and socket in the folder.
+head -c 1024 /dev/urandom >"$dir/munge.key"; chmod 400 "$dir/munge.key"
+mkdir -p "$dir/munge"; chmod 755 "$dir/munge"
+munged --force --key-file="$dir/munge.key" --socket="$dir/munge/munge.sock" \
+  --pid-file="$dir/munge/munged.pid" --log-file="$dir/munged.log" \
+  --seed-file="$dir/munge/munge.seed" || skip "munged did not start"
+pids+=("$(cat "$dir/munge/munged.pid")")
+
+free_port() { $py -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+mkdir -p "$dir/state" "$dir/spool" "$dir/out"
+cat >"$dir/slurm.conf" <<CONF
+ClusterName=rhaptest
+SlurmctldHost=$(hostname -s)(127.0.0.1)
+SlurmctldPort=$(free_port)
+SlurmdPort=$(free_port)
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$dir/munge/munge.sock
+StateSaveLocation=$dir/state
+SlurmdSpoolDir=$dir/spool
+SlurmctldPidFile=$dir/slurmctld.pid
+SlurmdPidFile=$dir/slurmd.pid
+SlurmctldLogFile=$dir/slurmctld.log
+SlurmdLogFile=$dir/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+SchedulerType=sched/backfill
+MpiDefault=none
+ReturnToService=2
+NodeName=rhapnode NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
+PartitionName=test Nodes=rhapnode Default=YES MaxTime=INFINITE State=UP
+CONF
+export SLURM_CONF=$dir/slurm.conf
+slurmctld -c -D >"$dir/slurmctld.out" 2>&1 & pids+=($!)
+slurmd -D -N rhapnode >"$dir/slurmd.out" 2>&1 & pids+=($!)
+for _ in $(seq 30); do
+  state=$(timeout 5 sinfo -h -n rhapnode -o %T 2>/dev/null)
+  [ "$state" = idle ] && break
+  sleep 1
+done
+[ "$state" = idle ] || skip "the one-node cluster did not come up (node state '${state:-none}')"
+echo "ok: one-node cluster up (munged, slurmctld, slurmd; 2 CPUs)"
+
+# wait_for JOB: until the job has left the queue (at most 4 minutes).
+wait_for() {
+  for _ in $(seq 240); do
+    [ -z "$(timeout 5 squeue -h -j "$1" 2>/dev/null)" ] && return 0
+    sleep 1
+  done
+  return 1
+}
+
+cd "$dir"
+export RHAP=$rhap
+# A sweep: radius growth 0 and 0.1 on half_wall, 2 shards per point: 4 tasks.
+cat >"$dir/sweep.yaml" <<SPEC
+scenarios: [half_wall]
+methods: [rhap]
+seeds: 2
+shards_per_point: 2
+grid:
+  episode.radius_growth_mps: [0, 0.1]
+SPEC
+read -r sweep_array sweep_merge < <("$root/tools/slurm/submit.sh" sweep "$dir/sweep" "$dir/sweep.yaml")
+sim_args="--scenario change_of_places --scenario half_wall --method none,rhap --seeds 2"
+read -r sim_array sim_merge < <("$root/tools/slurm/submit.sh" sim "$dir/sim" 4 "$sim_args")
+check '[ -n "$sweep_merge" ] && [ -n "$sim_merge" ]' "submitted two job arrays and their merge jobs"
+wait_for "$sweep_merge" && wait_for "$sim_merge"
+check '[ "$(ls "$dir"/sweep/part-*.json | wc -l)" = 4 ] && [ "$(ls "$dir"/sim/part-*.json | wc -l)" = 4 ]' \
+  "each array ran 4 tasks"
+check '[ -s "$dir/sweep/merged.json" ] && [ -s "$dir/sim/merged.json" ] && [ -s "$dir/sweep/merged.png" ]' \
+  "the merge jobs ran after the arrays (merged.json, merged.png)"
+cat "$dir"/sweep/cost-*.txt "$dir"/sim/cost-*.txt 2>/dev/null | sed 's/^/  task cost: /'
+
+# The same numbers from one process.
+"$rhap" sim $sim_args --json >"$dir/sim_single.json" 2>/dev/null
+for g in 0 0.1; do
+  "$rhap" sim --scenario half_wall --method rhap --seeds 2 --radius-growth $g --json \
+    >"$dir/sweep_single_$g.json" 2>/dev/null
+done
+check '$py - "$dir" <<PY
+import json, re, sys
+d = sys.argv[1]
+def plain(x):  # timing (wall clock) is the one thing that differs between processes
+    if isinstance(x, dict): return {k: plain(v) for k, v in x.items() if not re.search("_ms$", k)}
+    if isinstance(x, list): return [plain(v) for v in x]
+    return x
+a = json.load(open(d + "/sim_single.json")); b = json.load(open(d + "/sim/merged.json"))
+assert a["runs"] == b["runs"] and len(a["runs"]) == 8, "runs differ"
+assert plain(a["rows"]) == plain(b["rows"]), "rows differ"
+s = json.load(open(d + "/sweep/merged.json"))["rows"]
+assert len(s) == 2
+for row, g in zip(s, ["0", "0.1"]):
+    assert row["values"]["episode.radius_growth_mps"] == g
+    single = plain(json.load(open(d + "/sweep_single_" + g + ".json"))["rows"][0])
+    assert {k: v for k, v in row.items() if k in single} == single, (g, row, single)
+PY' "merged sim and sweep results equal the single-process ones"
+exit $fail
