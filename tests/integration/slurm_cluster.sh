@@ -10,68 +10,15 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 fail=0
 source "$(dirname "$0")/lib.bash"
-for tool in munged slurmctld slurmd sbatch squeue scontrol; do
+for tool in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
   command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed (apt-get install slurm-wlm munge)"; exit 77; }
 done
-dir=$(mktemp -d); chmod 755 "$dir"  # munged wants its socket reachable by all
-pids=()
-stop() {
-  [ -n "${SLURM_CONF:-}" ] && timeout 10 scontrol shutdown >/dev/null 2>&1
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$dir"
-}
-trap stop EXIT
-skip() { echo "SKIP: $1"; for f in "$dir"/*.log; do echo "--- $f"; tail -5 "$f"; done; exit 77; }
-
-# munge: a fresh key and socket in the folder.
-head -c 1024 /dev/urandom >"$dir/munge.key"; chmod 400 "$dir/munge.key"
-mkdir -p "$dir/munge"; chmod 755 "$dir/munge"
-munged --force --key-file="$dir/munge.key" --socket="$dir/munge/munge.sock" \
-  --pid-file="$dir/munge/munged.pid" --log-file="$dir/munged.log" \
-  --seed-file="$dir/munge/munge.seed" || skip "munged did not start"
-pids+=("$(cat "$dir/munge/munged.pid")")
-
-free_port() { $py -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
-mkdir -p "$dir/state" "$dir/spool" "$dir/out"
-cat >"$dir/slurm.conf" <<CONF
-ClusterName=rhaptest
-SlurmctldHost=$(hostname -s)(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$dir/munge/munge.sock
-StateSaveLocation=$dir/state
-SlurmdSpoolDir=$dir/spool
-SlurmctldPidFile=$dir/slurmctld.pid
-SlurmdPidFile=$dir/slurmd.pid
-SlurmctldLogFile=$dir/slurmctld.log
-SlurmdLogFile=$dir/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-MpiDefault=none
-ReturnToService=2
-NodeName=rhapnode NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
-PartitionName=test Nodes=rhapnode Default=YES MaxTime=INFINITE State=UP
-CONF
-export SLURM_CONF=$dir/slurm.conf
-slurmctld -c -D >"$dir/slurmctld.out" 2>&1 & pids+=($!)
-slurmd -D -N rhapnode >"$dir/slurmd.out" 2>&1 & pids+=($!)
-for _ in $(seq 30); do
-  state=$(timeout 5 sinfo -h -n rhapnode -o %T 2>/dev/null)
-  [ "$state" = idle ] && break
-  sleep 1
-done
-[ "$state" = idle ] || skip "the one-node cluster did not come up (node state '${state:-none}')"
+dir=$(mktemp -d)
+trap '"$root/tools/slurm/local-cluster.sh" stop "$dir/cluster"; rm -rf "$dir"' EXIT
+"$root/tools/slurm/local-cluster.sh" start "$dir/cluster" 2 >"$dir/start.txt" 2>&1
+rc=$?
+[ $rc = 0 ] || { echo "SKIP: the one-node cluster did not start:"; cat "$dir/start.txt"; exit 77; }
+export SLURM_CONF=$dir/cluster/slurm.conf
 echo "ok: one-node cluster up (munged, slurmctld, slurmd; 2 CPUs)"
 
 # wait_for JOB: until the job has left the queue (at most 4 minutes).
