@@ -13,6 +13,10 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
                  "(apt-get install pybind11-dev python3-dev)")
   return()
 endif()
+if(RHAP_SANITIZE)  # an ASan-instrumented module does not load into a plain python3
+  message(STATUS "rhap: the Python module is skipped in sanitizer builds")
+  return()
+endif()
 message(STATUS "rhap: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
 
@@ -52,7 +56,7 @@ if(RHAP_BUILD_TESTS)
       set_tests_properties(
         python.${name}
         PROPERTIES ENVIRONMENT
-                   "PYTHONPATH=$<TARGET_FILE_DIR:rhap_python>;RHAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                   "PYTHONPATH=$<TARGET_FILE_DIR:rhap_python>;RHAP_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
                    TIMEOUT 120)
     endforeach()
   endif()

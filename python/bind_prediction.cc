@@ -49,6 +49,43 @@ py::dict cell_summary(const prediction::EvaluationCell& c) {
   return d;
 }
 
+// A dataset file and the protocol to read it with: an ATLAS dataset config (frame period,
+// smoothing, downsampling, observation, horizon) or the README's protocol with frame_period_s.
+struct DatasetInput {
+  prediction::Dataset data;
+  prediction::ProtocolParams protocol = prediction::ProtocolParams::atlas();
+};
+
+DatasetInput read_dataset(const std::string& dataset, const std::string& config,
+                          std::optional<double> frame_period_s, const std::string& format) {
+  DatasetInput in;
+  double period = frame_period_s.value_or(0.0);
+  if (!config.empty()) {
+    const io::AtlasDatasetConfig cfg = io::read_atlas_dataset_config(config);
+    in.protocol = io::atlas_protocol(cfg);
+    if (!frame_period_s) period = cfg.frame_period_s();
+  }
+  const auto ends_with = [&](const char* e) {
+    const std::string x(e);
+    return dataset.size() > x.size() &&
+           dataset.compare(dataset.size() - x.size(), x.size(), x) == 0;
+  };
+  const std::string fmt = !format.empty()     ? format
+                          : ends_with(".csv") ? "csv"
+                          : ends_with(".txt") ? "eth"
+                                              : "atlas";
+  if (fmt == "csv") {
+    in.data = io::read_csv_tracks(dataset);
+    return in;
+  }
+  check(fmt == "atlas" || fmt == "eth", "rhap: format",
+        "'" + fmt + "' is not one of atlas, eth, csv");
+  check(period > 0, dataset, "frame-numbered data needs frame_period_s= or an ATLAS config=");
+  in.data =
+      fmt == "atlas" ? io::read_atlas_ndjson(dataset, period) : io::read_eth_txt(dataset, period);
+  return in;
+}
+
 }  // namespace
 
 void init_prediction(py::module_& m) {
@@ -142,36 +179,53 @@ void init_prediction(py::module_& m) {
       "count positions dt_s apart ending at t_end_s, interpolated from timestamped samples");
 
   m.def(
+      "problems",
+      [](const std::string& dataset, const std::string& config,
+         std::optional<double> frame_period_s, std::optional<int> observation_steps,
+         std::optional<int> future_steps, const std::string& format) {
+        DatasetInput in = read_dataset(dataset, config, frame_period_s, format);
+        if (observation_steps) in.protocol.observation_steps = *observation_steps;
+        if (future_steps) in.protocol.horizon_steps = {*future_steps};
+        std::vector<prediction::PredictionProblem> problems;
+        {
+          py::gil_scoped_release release;
+          problems = prediction::extract_problems(in.data, in.protocol);
+        }
+        py::list out;
+        for (const prediction::PredictionProblem& p : problems) {
+          py::dict d;
+          py::list tracks, futures;
+          std::vector<int> ids;
+          for (const prediction::ObservedTrack& t : p.scene.people) {
+            ids.push_back(t.id);
+            tracks.append(vec2_array(t.positions_m));
+          }
+          for (const auto& f : p.futures_m) futures.append(vec2_array(f));
+          d["t_now_s"] = p.scene.t_now_s;
+          d["dt_s"] = p.scene.dt_s;
+          d["ids"] = ids;
+          d["tracks"] = tracks;
+          d["futures"] = futures;
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("dataset"), py::kw_only(), py::arg("config") = "",
+      py::arg("frame_period_s") = py::none(), py::arg("observation_steps") = py::none(),
+      py::arg("future_steps") = py::none(), py::arg("format") = "",
+      "The ATLAS protocol's problems of a dataset, in window order: per problem t_now_s, dt_s, "
+      "ids, tracks (observed (T, 2) per person, rhap.predict's input) and futures (the ground "
+      "truth (H, 2) per person).");
+
+  m.def(
       "evaluate",
       [](const std::string& dataset, std::vector<std::string> methods, const std::string& config,
          std::optional<double> frame_period_s, std::optional<std::vector<double>> horizons_s,
          const std::string& goals, const std::string& obstacles, const std::string& format,
          const std::string& preset) {
-        prediction::ProtocolParams protocol = prediction::ProtocolParams::atlas();
-        double period = frame_period_s.value_or(0.0);
-        if (!config.empty()) {
-          const io::AtlasDatasetConfig cfg = io::read_atlas_dataset_config(config);
-          protocol = io::atlas_protocol(cfg);
-          if (!frame_period_s) period = cfg.frame_period_s();
-        }
-        const std::string fmt =
-            !format.empty()                                                      ? format
-            : dataset.size() > 4 && dataset.substr(dataset.size() - 4) == ".csv" ? "csv"
-            : dataset.size() > 4 && dataset.substr(dataset.size() - 4) == ".txt" ? "eth"
-                                                                                 : "atlas";
-        prediction::Dataset data;
-        if (fmt == "csv") {
-          data = io::read_csv_tracks(dataset);
-        } else {
-          check(period > 0, dataset,
-                "frame-numbered data needs frame_period_s= or an ATLAS config=");
-          if (fmt == "atlas")
-            data = io::read_atlas_ndjson(dataset, period);
-          else if (fmt == "eth")
-            data = io::read_eth_txt(dataset, period);
-          else
-            throw Error("rhap.evaluate: format '" + fmt + "' is not one of atlas, eth, csv");
-        }
+        DatasetInput in = read_dataset(dataset, config, frame_period_s, format);
+        prediction::ProtocolParams& protocol = in.protocol;
+        const prediction::Dataset& data = in.data;
         prediction::EvaluationParams params;
         if (horizons_s) {
           params.horizons_s = *horizons_s;

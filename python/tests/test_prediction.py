@@ -74,3 +74,24 @@ def test_atlas_evaluation(root):
     assert e2["methods"]["cvm"][0]["problems"] > 0
     with pytest.raises(rhap.Error):
         rhap.evaluate(str(root / "no-such-file.ndjson"), ["cvm"], frame_period_s=0.1)
+
+
+def test_atlas_problems_reproduce_atlas_unit_tests(root):
+    # data/atlas_synthetic/EXPECTED.md: ATLAS's CVM on test_traj scene 32 (observation 6,
+    # prediction 3), compared to 2 decimals as ATLAS's own test does.
+    data = root / "data/atlas_synthetic/test_traj_data_test_traj.ndjson"
+    if not data.exists():
+        pytest.skip("data/atlas_synthetic is missing")
+    problems = rhap.problems(str(data), config=str(root / "data/atlas_cfg/dataset_config_test_traj.yaml"),
+                             observation_steps=6, future_steps=3)
+    scene = problems[32]
+    assert scene["ids"] == [17, 18, 21] and scene["dt_s"] == pytest.approx(0.25)
+    assert [t.shape for t in scene["tracks"]] == [(6, 2)] * 3
+    assert [f.shape for f in scene["futures"]] == [(3, 2)] * 3
+    p = rhap.predict(scene["tracks"], method="atlas-cvm", horizon_steps=3, dt_s=scene["dt_s"],
+                     t_now_s=scene["t_now_s"])
+    expected = np.array([[[6.25, 10.0], [6.00, 10.0], [5.75, 10.0]],
+                         [[6.25, 8.0], [6.00, 8.0], [5.75, 8.0]],
+                         [[3.56531754, 3.80870661], [3.47263509, 4.10541322],
+                          [3.37995263, 4.40211984]]])
+    assert np.abs(p["mean"] - expected).max() < 1.5e-2
