@@ -23,9 +23,9 @@ case "$RHAP_MODE" in
   predict) cmd=("$RHAP" predict eval "${args[@]}" --shard "$id/$count" --out "$part") ;;
   *) echo "rhap-task: RHAP_MODE must be sweep, sim or predict, not '$RHAP_MODE'" >&2; exit 2 ;;
 esac
-# GNU time's %e (wall s) and %M (peak resident KiB) are the task's cost.
+# GNU time: wall, user and system seconds and the peak resident KiB are the task's cost.
 if [ -x /usr/bin/time ]; then
-  /usr/bin/time -f "wall_s %e max_rss_kib %M" -o "$RHAP_OUT/cost-$id.txt" "${cmd[@]}"
+  /usr/bin/time -f "wall_s %e user_s %U sys_s %S max_rss_kib %M" -o "$RHAP_OUT/cost-$id.txt" "${cmd[@]}"
 else
   "${cmd[@]}"
 fi
