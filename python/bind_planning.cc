@@ -85,23 +85,75 @@ py::dict result_dict(const planning::PlanResult& res, const robot::RobotModel& r
 
 void init_planning(py::module_& m) {
   m.def("robot_names", &robot::robot_names, "the built-in robots rhap.plan knows by name");
+  py::class_<robot::RobotModel, std::shared_ptr<robot::RobotModel>>(
+      m, "Robot", "A robot model: joints, limits and body spheres (robot/robot_model.h)")
+      .def(py::init([](const std::string& name, const std::string& spheres, double radius) {
+             return std::const_pointer_cast<robot::RobotModel>(
+                 robot::make_robot(name, spheres, radius));
+           }),
+           py::arg("name"), py::arg("spheres") = "", py::arg("point_radius_m") = 0.2,
+           "A built-in robot by name (rhap.robot_names()) or a .urdf with its sphere YAML")
+      .def_property_readonly("name", &robot::RobotModel::name)
+      .def_property_readonly("dof", &robot::RobotModel::dof)
+      .def_property_readonly("workspace_dim", &robot::RobotModel::workspace_dim)
+      .def_property_readonly("joint_names", &robot::RobotModel::joint_names)
+      .def_property_readonly("lower", [](const robot::RobotModel& r) { return r.limits().lower; })
+      .def_property_readonly("upper", [](const robot::RobotModel& r) { return r.limits().upper; })
+      .def_property_readonly("velocity_max",
+                             [](const robot::RobotModel& r) { return r.limits().velocity_max; })
+      .def_property_readonly("sphere_radii",
+                             [](const robot::RobotModel& r) {
+                               std::vector<double> radii;
+                               for (const auto& s : r.spheres()) radii.push_back(s.radius_m);
+                               return radii;
+                             })
+      .def(
+          "sphere_centres",
+          [](const robot::RobotModel& r, const VecX& q, bool jacobians) -> py::object {
+            std::vector<Vec3> c;
+            std::vector<robot::Mat3X> J;
+            r.sphere_centres(q, &c, jacobians ? &J : nullptr);
+            py::array_t<double> centres({static_cast<py::ssize_t>(c.size()), py::ssize_t{3}});
+            auto w = centres.mutable_unchecked<2>();
+            for (size_t s = 0; s < c.size(); ++s)
+              for (int k = 0; k < 3; ++k) w(s, k) = c[s][k];
+            if (!jacobians) return centres;
+            py::array_t<double> jac({static_cast<py::ssize_t>(J.size()), py::ssize_t{3},
+                                     static_cast<py::ssize_t>(r.dof())});
+            auto jw = jac.mutable_unchecked<3>();
+            for (size_t s = 0; s < J.size(); ++s)
+              for (int k = 0; k < 3; ++k)
+                for (int j = 0; j < r.dof(); ++j) jw(s, k, j) = J[s](k, j);
+            return py::make_tuple(centres, jac);
+          },
+          py::arg("q"), py::arg("jacobians") = false,
+          "Sphere centres in the map frame at q, (S, 3); with jacobians=True also ∂p/∂q, "
+          "(S, 3, dof)");
   m.def(
       "plan",
       [](const py::object& scene, const py::object& occupancy, const py::object& field,
-         const py::object& voxel_size, const py::object& origin, std::string robot_name,
+         const py::object& voxel_size, const py::object& origin, const py::object& robot_arg,
          const std::string& spheres, std::optional<VecX> start, std::optional<VecX> goal,
          std::optional<double> time_s, std::optional<int> states, const std::string& preset,
          std::optional<int> check_inter, double point_radius_m) {
         const int given = !scene.is_none() + !occupancy.is_none() + !field.is_none();
         check(given == 1, "rhap.plan", "give exactly one of scene, occupancy, field");
         io::Scene sc;
+        std::shared_ptr<const robot::RobotModel> robot;
+        std::string robot_name;
+        if (py::isinstance<robot::RobotModel>(robot_arg))
+          robot = robot_arg.cast<std::shared_ptr<robot::RobotModel>>();
+        else if (!robot_arg.is_none())
+          robot_name = py::str(robot_arg).cast<std::string>();
         if (!scene.is_none()) {
           sc = io::read_scene(py::str(scene).cast<std::string>());
           if (robot_name.empty()) robot_name = sc.robot;
         }
         const std::string where = sc.file.empty() ? std::string("rhap.plan") : sc.file;
-        check(!robot_name.empty(), where, "no robot; pass robot=");
-        const auto robot = robot::make_robot(robot_name, spheres, point_radius_m);
+        if (!robot) {
+          check(!robot_name.empty(), where, "no robot; pass robot=");
+          robot = robot::make_robot(robot_name, spheres, point_radius_m);
+        }
         planning::PlanRequest r;
         check(start || sc.start, where, "no start configuration; pass start=");
         check(goal || sc.goal, where, "no goal configuration; pass goal=");
@@ -158,13 +210,14 @@ void init_planning(py::module_& m) {
       },
       py::arg("scene") = py::none(), py::kw_only(), py::arg("occupancy") = py::none(),
       py::arg("field") = py::none(), py::arg("voxel_size") = 1.0, py::arg("origin") = py::none(),
-      py::arg("robot") = "", py::arg("spheres") = "", py::arg("start") = py::none(),
+      py::arg("robot") = py::none(), py::arg("spheres") = "", py::arg("start") = py::none(),
       py::arg("goal") = py::none(), py::arg("time_s") = py::none(), py::arg("states") = py::none(),
       py::arg("preset") = "default", py::arg("check_inter") = py::none(),
       py::arg("point_radius_m") = 0.2,
       "One GPMP2 solve, checked densely. The world: a scene YAML path, an occupancy array "
       "(rank 2 for planar robots, 3 otherwise; origin = world (x, y[, z]) of voxel 0) or a "
-      "GridField. robot: a name (rhap.robot_names()) or a .urdf with spheres=YAML. Returns a "
+      "GridField. robot: a name (rhap.robot_names()), a .urdf with spheres=YAML or a rhap.Robot. "
+      "Returns a "
       "dict: status, message, collision_free, times, q, v (support states), dense_times, "
       "dense_q, check, solver, timings_ms.");
 }

@@ -89,7 +89,9 @@ grid::OccupancyGrid<D> occupancy_from_array(const py::array& in, const py::objec
         "the array has rank " + std::to_string(in.ndim()) + "; expected " + std::to_string(D));
   py::array a = in;
   const char kind = in.dtype().kind();
-  if (!(kind == 'b' || (kind == 'u' && in.itemsize() == 1)))
+  if (kind == 'b')  // bool is one byte, 0 or 1: read as uint8 in place
+    a = in.attr("view")(py::dtype::of<uint8_t>());
+  else if (!(kind == 'u' && in.itemsize() == 1))
     a = py::module_::import("numpy").attr("not_equal")(in, 0);
   auto u8 = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
   check(static_cast<bool>(u8), where, "cannot read the array as occupancy");

@@ -56,3 +56,25 @@ def test_plan_errors():
     with pytest.raises(rhap.Error, match="planar|2-D"):
         rhap.plan(occupancy=np.zeros((5, 5, 5)), robot="point", start=[0, 0], goal=[1, 1],
                   time_s=1.0)
+
+
+def test_robot_models(root):
+    hsr = rhap.Robot("hsr")
+    assert hsr.dof == 8 and len(hsr.joint_names) == 8 and hsr.workspace_dim == 3
+    q = np.zeros(8)
+    c, J = hsr.sphere_centres(q, jacobians=True)
+    assert c.shape == (len(hsr.sphere_radii), 3) and J.shape == (c.shape[0], 3, 8)
+    h = 1e-6  # the Jacobian against central differences
+    for j in range(8):
+        e = np.zeros(8)
+        e[j] = h
+        num = (hsr.sphere_centres(q + e) - hsr.sphere_centres(q - e)) / (2 * h)
+        np.testing.assert_allclose(J[:, :, j], num, atol=1e-5)
+    arm = rhap.Robot(str(root / "examples/robots/planar_3link.urdf"),
+                     spheres=str(root / "examples/robots/planar_3link_spheres.yaml"))
+    assert arm.dof == 3 and arm.workspace_dim == 2
+    with pytest.raises(rhap.Error, match="spheres|YAML|yaml"):
+        rhap.Robot(str(root / "examples/robots/planar_3link.urdf"))
+    r = rhap.plan(occupancy=np.zeros((40, 40), bool), voxel_size=0.05, origin=(-1.0, -1.0),
+                  robot=arm, start=[0.0, 0.0, 0.0], goal=[1.2, 0.3, 0.2], time_s=5.0, states=10)
+    assert r["robot"] == arm.name and r["q"].shape == (10, 3)
