@@ -75,8 +75,19 @@ int run_task(const SweepOptions& o) {
   return 0;
 }
 
-// Each metric against the first swept key (its value when numeric, else its position), one line
-// per scenario, method, sensing and value of the other keys.
+// A value's number, or NaN when it is not one.
+double as_number(const std::string& v) {
+  try {
+    size_t used = 0;
+    const double x = std::stod(v, &used);
+    if (used == v.size() && std::isfinite(x)) return x;
+  } catch (const std::exception&) {
+  }
+  return NAN;
+}
+
+// Each metric against the first swept key whose values are all numbers (else the first key, by
+// position), one line per scenario, method, sensing and value of the other keys.
 void write_sweep_plot(const std::string& path, const sim::SweepTable& t) {
   const std::vector<std::pair<std::string, std::string>> metrics = {
       {"runs_with_collision", "runs with a collision (share)"},
@@ -84,21 +95,24 @@ void write_sweep_plot(const std::string& path, const sim::SweepTable& t) {
       {"goal_reached_fraction", "goal reached (share)"},
       {"time_to_goal_median_s", "time to goal, median (s)"},
       {"median_min_person_clearance_m", "min person clearance, median (m)"}};
-  const std::string x_key = t.keys.empty() ? "point" : t.keys[0];
-  std::vector<std::string> firsts;
+  size_t xk = 0;
+  for (size_t k = t.keys.size(); k-- > 0;) {
+    bool numeric = true;
+    for (const auto& p : t.points) numeric = numeric && std::isfinite(as_number(p[k]));
+    if (numeric) xk = k;
+  }
+  const std::string x_key = t.keys.empty() ? "point" : t.keys[xk];
+  std::vector<std::string> seen;
   for (const auto& p : t.points)
-    if (!p.empty() && std::find(firsts.begin(), firsts.end(), p[0]) == firsts.end())
-      firsts.push_back(p[0]);
+    if (!p.empty() && std::find(seen.begin(), seen.end(), p[xk]) == seen.end())
+      seen.push_back(p[xk]);
   const auto x_of = [&](int point) {
     if (t.keys.empty()) return static_cast<double>(point);
-    const std::string& v = t.points[point][0];
-    try {
-      size_t used = 0;
-      const double x = std::stod(v, &used);
-      if (used == v.size() && std::isfinite(x)) return x;
-    } catch (const std::exception&) {
-    }
-    return static_cast<double>(std::find(firsts.begin(), firsts.end(), v) - firsts.begin());
+    const double x = as_number(t.points[point][xk]);
+    return std::isfinite(x)
+               ? x
+               : static_cast<double>(std::find(seen.begin(), seen.end(), t.points[point][xk]) -
+                                     seen.begin());
   };
   std::vector<PlotPanel> panels;
   for (const auto& [key, title] : metrics) {
@@ -107,8 +121,8 @@ void write_sweep_plot(const std::string& path, const sim::SweepTable& t) {
     for (const sim::SweepTable::Row& r : t.rows) {
       std::string name = r.summary.scenario + " " + r.summary.method;
       if (r.summary.sensing != "oracle") name += " " + r.summary.sensing;
-      for (size_t k = 1; k < t.keys.size(); ++k)
-        name += " " + t.keys[k] + "=" + t.points[r.point][k];
+      for (size_t k = 0; k < t.keys.size(); ++k)
+        if (k != xk) name += " " + t.keys[k] + "=" + t.points[r.point][k];
       if (!series.count(name)) {
         series[name] = panel.series.size();
         panel.series.push_back({name, {}, {}});
