@@ -27,7 +27,7 @@ inline std::string external_data_absent(const std::string& what, const std::stri
   const std::string rel = path.rfind(root + "/", 0) == 0 ? path.substr(root.size() + 1) : path;
   return what + " not found at " + path + ": it has no clear licence, so it is not in this " +
          "repository. Get it as data/README.md (\"Data that is not in this repository\") says " +
-         "and set RHAP_DATA_DIR (now " + root + ") to the folder that holds " + rel;
+         "and set RHAP_DATA_DIR to the folder that holds " + rel + " (looked in " + root + ")";
 }
 
 }  // namespace rhap::test
