@@ -1,5 +1,5 @@
 // rhap dataset generate --arena oxford-ihm --minutes M --seed S OUT.csv [--walkers N]
-//                       [--map MAP.yaml] [--png OUT.png]
+//                       [--map MAP.yaml] [--png OUT.png] [--json]
 // rhap goals discover --dataset PATH [--png heatmap.png] [--true-goals FILE] [--json]
 // Oxford-IHM-like recordings from simulated walkers, and goal discovery on any dataset.
 #include <filesystem>
@@ -27,6 +27,7 @@ struct GenerateOptions {
   uint64_t seed = 1;
   int walkers = 2;
   double noise_m = 0.02;
+  bool json = false;
 };
 
 std::string sibling(const std::string& csv, const std::string& suffix) {
@@ -84,11 +85,27 @@ int run_generate(const GenerateOptions& o) {
   io::write_ros_map(map_path, occupancy);
   size_t rows = 0;
   for (const auto& t : d.dataset.tracks) rows += t.times_s.size();
+  if (!o.png.empty()) draw_tracks(o.png, sdf, d.dataset, d.goals_m, "walkers: " + o.out);
+  if (o.json) {
+    nlohmann::json goals_json = nlohmann::json::array();
+    for (size_t k = 0; k < d.goals_m.size(); ++k)
+      goals_json.push_back({{"x_m", d.goals_m[k].x()},
+                            {"y_m", d.goals_m[k].y()},
+                            {"arrivals", k < d.visits.size() ? d.visits[k] : 0}});
+    nlohmann::json j = {{"csv", o.out},         {"goals_file", goals_path},
+                        {"map", map_path},      {"arena", o.arena},
+                        {"minutes", o.minutes}, {"seed", o.seed},
+                        {"walkers", o.walkers}, {"tracks", d.dataset.tracks.size()},
+                        {"samples", rows},      {"goals", goals_json}};
+    if (!o.png.empty()) j["png"] = o.png;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
   std::cout << "wrote " << o.out << " (" << rows << " samples, " << d.dataset.tracks.size()
             << " walkers), " << goals_path << " and " << map_path << "\n  arrivals per goal:";
   for (int v : d.visits) std::cout << " " << v;
   std::cout << "\n";
-  if (!o.png.empty()) draw_tracks(o.png, sdf, d.dataset, d.goals_m, "walkers: " + o.out);
+  if (!o.png.empty()) std::cout << "  wrote " << o.png << "\n";
   return 0;
 }
 
@@ -177,6 +194,8 @@ Command add_dataset(CLI::App& root) {
   gen->add_option("--map", o->map, "ROS map YAML instead of the built-in arena");
   gen->add_option("--goals", o->goals, "goal file instead of the arena's four goals");
   gen->add_option("--png", o->png, "draw the map, tracks and goals");
+  gen->add_flag("--json", o->json,
+                "print what was written (files, samples, arrivals per goal) as JSON");
   return {app, [o] { return run_generate(*o); }};
 }
 

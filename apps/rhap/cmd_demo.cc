@@ -1,12 +1,14 @@
-// rhap demo: what `make run` shows until the simulator lands. A 3-D arena the size of the
-// Oxford-IHM one (walls, a table, a half wall), a person walking across it with a
+// rhap demo [--out DIR] [--json]: the distance-field demo (`make demo`). A 3-D arena the size of
+// the Oxford-IHM one (walls, a table, a half wall), a person walking across it with a
 // constant-velocity prediction, and the predicted composite distance fields the planner would
 // see at t = 0, 2.5 and 5 s: pictures, timings and an exactness check of the two composites.
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "commands.h"
 #include "rhap/core/timer.h"
@@ -34,18 +36,27 @@ grid::OccupancyGrid3 arena() {
   return occ;
 }
 
-int run_demo(const std::string& out_dir) {
+struct DemoOptions {
+  std::string out = "out";
+  bool json = false;
+};
+
+int run_demo(const DemoOptions& o) {
+  const std::string& out_dir = o.out;
   std::filesystem::create_directories(out_dir);
+  // With --json the human-readable lines go nowhere and one JSON object goes to stdout.
+  std::ostringstream discard;
+  std::ostream& text = o.json ? discard : std::cout;
   Stopwatch sw;
   const grid::OccupancyGrid3 occ = arena();
   auto field = std::make_shared<distance::GridDistanceField3>(
       distance::GridDistanceField3::from_occupancy(occ));
   const double edt_ms = sw.elapsed_ms();
-  std::cout << "rhap demo — predicted composite distance fields\n"
-            << "  static map: " << grid::describe(occ.geometry()) << ", "
-            << grid::count_occupied(occ) << " occupied voxels\n"
-            << "  3-D signed distance field (exact EDT): " << std::fixed << std::setprecision(1)
-            << edt_ms << " ms\n";
+  text << "rhap demo — predicted composite distance fields\n"
+       << "  static map: " << grid::describe(occ.geometry()) << ", " << grid::count_occupied(occ)
+       << " occupied voxels\n"
+       << "  3-D signed distance field (exact EDT): " << std::fixed << std::setprecision(1)
+       << edt_ms << " ms\n";
 
   // A person walking across the arena at 0.65 m/s, predicted by a constant-velocity model.
   distance::CompositeParams params;
@@ -87,14 +98,14 @@ int run_demo(const std::string& out_dir) {
       ++compared;
     }
   }
-  std::cout << "  one person, 20 predicted steps of 0.5 s (CVM, radius growing 0.05 m/s):\n"
-            << "    lazy update        " << std::setprecision(4) << lazy_ms << " ms\n"
-            << "    materialised x20   " << std::setprecision(1) << mat_ms << " ms\n"
-            << "    recompute x20      " << recompute_ms
-            << " ms (voxelise + EDT, the paper's baseline)\n"
-            << "    materialised vs lazy at " << compared << " voxel centres within "
-            << params.truncation_m << " m: max |diff| = " << std::scientific << std::setprecision(2)
-            << max_err << std::fixed << " m\n";
+  text << "  one person, 20 predicted steps of 0.5 s (CVM, radius growing 0.05 m/s):\n"
+       << "    lazy update        " << std::setprecision(4) << lazy_ms << " ms\n"
+       << "    materialised x20   " << std::setprecision(1) << mat_ms << " ms\n"
+       << "    recompute x20      " << recompute_ms
+       << " ms (voxelise + EDT, the paper's baseline)\n"
+       << "    materialised vs lazy at " << compared << " voxel centres within "
+       << params.truncation_m << " m: max |diff| = " << std::scientific << std::setprecision(2)
+       << max_err << std::fixed << " m\n";
 
   // Pictures: the static field and composite slices at table height (0.5 m).
   const grid::GridGeometry2 xy = grid::floor_geometry(g);
@@ -126,19 +137,38 @@ int run_demo(const std::string& out_dir) {
   cv::vconcat(panels, strip);
   const std::string composite_png = out_dir + "/composite_fields.png";
   io::write_png(composite_png, strip);
-  std::cout << "  wrote " << static_png << " and " << composite_png << "\n";
+  text << "  wrote " << static_png << " and " << composite_png << "\n";
+  if (o.json) {
+    nlohmann::json j = {
+        {"static_map",
+         {{"size", {occ.geometry().size[0], occ.geometry().size[1], occ.geometry().size[2]}},
+          {"voxel_m", occ.geometry().voxel_size_m[0]},
+          {"occupied", grid::count_occupied(occ)}}},
+        {"edt_ms", edt_ms},
+        {"steps", params.num_steps},
+        {"dt_s", params.dt_s},
+        {"lazy_update_ms", lazy_ms},
+        {"materialised_ms", mat_ms},
+        {"recompute_ms", recompute_ms},
+        {"compared_voxels", compared},
+        {"truncation_m", params.truncation_m},
+        {"max_abs_diff_m", max_err},
+        {"pictures", {static_png, composite_png}}};
+    std::cout << j.dump(2) << "\n";
+  }
   return 0;
 }
 
 }  // namespace
 
 Command add_demo(CLI::App& root) {
-  auto out = std::make_shared<std::string>("out");
+  auto o = std::make_shared<DemoOptions>();
   CLI::App* app = root.add_subcommand(
       "demo",
       "Distance-field demo: a walking person composited into predicted fields (PNG + timings)");
-  app->add_option("--out", *out, "folder for the pictures")->default_val("out");
-  return {app, [out] { return run_demo(*out); }};
+  app->add_option("--out", o->out, "folder for the pictures")->default_val("out");
+  app->add_flag("--json", o->json, "print the timings and the exactness check as JSON");
+  return {app, [o] { return run_demo(*o); }};
 }
 
 }  // namespace rhap::cli

@@ -1,14 +1,17 @@
-// rhap edt IN.npy OUT.npy [--signed] [--voxel-size M]
+// rhap edt IN.npy OUT.npy [--signed] [--voxel-size M] [--json]
 // Unsigned: the distance from every voxel to the nearest occupied one (0 on occupied voxels),
 // equal to scipy.ndimage.distance_transform_edt(IN == 0); signed: positive in free space,
 // negative inside obstacles (sdf = EDT(free) − EDT(occupied)). Voxels unless --voxel-size.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/distance/edt.h"
+#include "rhap/grid/occupancy.h"
 #include "rhap/io/npy.h"
 
 namespace rhap::cli {
@@ -18,6 +21,7 @@ struct EdtOptions {
   std::string in, out;
   bool signed_field = false;
   double voxel_size_m = 1.0;
+  bool json = false;
 };
 
 template <int D>
@@ -38,8 +42,23 @@ int run_edt(const io::NpyArray& array, const EdtOptions& o) {
   }
   const double ms = sw.elapsed_ms();
   io::write_npy(o.out, io::grid_to_npy(out));
-  std::cerr << "rhap edt: " << grid::describe(occ.geometry()) << ", "
-            << (o.signed_field ? "signed" : "unsigned") << ", " << ms << " ms -> " << o.out << "\n";
+  if (o.json) {
+    const auto [lo, hi] = std::minmax_element(out.data(), out.data() + out.count());
+    nlohmann::json j = {{"in", o.in},
+                        {"out", o.out},
+                        {"shape", array.shape},  // as NumPy gives it
+                        {"voxel_size_m", o.voxel_size_m},
+                        {"signed", o.signed_field},
+                        {"occupied", grid::count_occupied(occ)},
+                        {"min", out.count() > 0 ? *lo : 0.0},
+                        {"max", out.count() > 0 ? *hi : 0.0},
+                        {"ms", ms}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cerr << "rhap edt: " << grid::describe(occ.geometry()) << ", "
+              << (o.signed_field ? "signed" : "unsigned") << ", " << ms << " ms -> " << o.out
+              << "\n";
+  }
   return 0;
 }
 
@@ -61,6 +80,8 @@ Command add_edt(CLI::App& root) {
   app->add_option("--voxel-size", o->voxel_size_m,
                   "voxel edge in metres; distances in voxels when 1")
       ->default_val(1.0);
+  app->add_flag("--json", o->json,
+                "print a summary (shape, occupied voxels, distance range, time) as JSON");
   return {app, [o] {
             const io::NpyArray array = io::read_npy(o->in);
             if (array.shape.size() == 2) return run_edt<2>(array, *o);

@@ -3,13 +3,14 @@
 //                     [--tracks-csv OUT.csv]
 // rhap perceive predict [--camera static|robot|both] [--minutes M] [--walkers N] [--backend …]
 //                       [--seed N] [--json]
-// rhap perceive frame --scenario NAME --time S --out OUT.png [--backend …] [--camera …]
+// rhap perceive frame --scenario NAME --time S --out OUT.png [--camera …] [--labels] [--json]
 // Person perception on rendered sequences modelled on the KTP tasks: CLEAR-MOT of the tracks and
 // of the raw detections against the rendered ground truth, in the paper's table layout.
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -195,8 +196,35 @@ int run_frame(const PerceiveOptions& o) {
   const perception::RgbdFrame frame =
       sim::render(sim::render_world_from_scene(seq.scene), bodies, seq.intrinsics,
                   seq.camera_pose(o.time_s), o.time_s, {}, static_cast<uint64_t>(o.seed));
-  sim::write_rgbd_png(o.out, frame, 0.5, 8.0, o.labels);
-  std::cerr << "rhap perceive: wrote " << o.out << "\n";
+  constexpr double kMinDepthM = 0.5, kMaxDepthM = 8.0;  // the depth half's colour range
+  sim::write_rgbd_png(o.out, frame, kMinDepthM, kMaxDepthM, o.labels);
+  if (!o.json) {
+    std::cerr << "rhap perceive: wrote " << o.out << "\n";
+    return 0;
+  }
+  // Truth pixels per person (label k + 1 = person k) and the depth returns.
+  std::map<int, int64_t> pixels;
+  for (uint16_t label : frame.truth_instances.data)
+    if (label > 0) ++pixels[label - 1];
+  nlohmann::json people = nlohmann::json::array();
+  for (const sim::PersonTruth& p : seq.people_at(o.time_s))
+    people.push_back({{"id", p.id},
+                      {"x_m", p.position_m.x()},
+                      {"y_m", p.position_m.y()},
+                      {"heading_rad", p.heading_rad},
+                      {"speed_mps", p.speed_mps},
+                      {"pixels", pixels.count(p.id) ? pixels[p.id] : 0}});
+  nlohmann::json j = {{"scenario", o.scenarios[0]},
+                      {"camera", o.camera},
+                      {"time_s", o.time_s},
+                      {"seed", o.seed},
+                      {"out", o.out},
+                      {"width", frame.intrinsics.width},
+                      {"height", frame.intrinsics.height},
+                      {"depth_range_m", {kMinDepthM, kMaxDepthM}},
+                      {"valid_depth_pixels", perception::valid_depth_pixels(frame.depth_m)},
+                      {"people", people}};
+  std::cout << j.dump(2) << "\n";
   return 0;
 }
 
@@ -340,6 +368,7 @@ Command add_perceive(CLI::App& root) {
   frame->add_option("--seed", o->seed, "random walks and render noise");
   frame->add_option("--out", o->out, "output PNG")->required();
   frame->add_flag("--labels", o->labels, "tint each person's truth pixels");
+  frame->add_flag("--json", o->json, "print the frame's size, depth returns and people as JSON");
   CLI::App* predict = app->add_subcommand(
       "predict", "ADE/FDE of predictors fed perceived positions (static / robot camera)");
   predict->add_option("--camera", o->predict_camera, "static, robot or both")
