@@ -20,7 +20,8 @@ endif()
 message(STATUS "rhap: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), "
                "pybind11 ${pybind11_VERSION}")
 
-pybind11_add_module(rhap_python MODULE rhap_module.cc bind_distance.cc bind_planning.cc
+# NO_EXTRAS: no link-time optimisation (the link stays short on a 2-core machine).
+pybind11_add_module(rhap_python MODULE NO_EXTRAS rhap_module.cc bind_distance.cc bind_planning.cc
                     bind_prediction.cc bind_sim.cc)
 set_target_properties(rhap_python PROPERTIES OUTPUT_NAME rhap LIBRARY_OUTPUT_DIRECTORY
                                                                ${CMAKE_CURRENT_BINARY_DIR})
