@@ -16,7 +16,7 @@ CMAKE_FLAGS ?=
 # Debian packages the build, the tests and the benchmarks need.
 DEB_PACKAGES = build-essential cmake pkg-config libeigen3-dev libomp-dev libopencv-dev \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
-  liburdfdom-dev libceres-dev libpng-dev \
+  liburdfdom-dev libceres-dev libpng-dev libzstd-dev \
   python3 python3-numpy python3-scipy
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
