@@ -17,7 +17,7 @@ CMAKE_FLAGS ?=
 DEB_PACKAGES = build-essential cmake pkg-config libeigen3-dev libomp-dev libopencv-dev \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
   liburdfdom-dev libceres-dev libpng-dev libzstd-dev \
-  python3 python3-numpy python3-scipy
+  python3 python3-numpy python3-scipy python3-dev python3-pytest pybind11-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 RHAP := $(BUILD)/bin/rhap
@@ -105,6 +105,7 @@ install-check: build
 	cmake -S tests/cmake_export -B $(BUILD)/consumer -DCMAKE_PREFIX_PATH=$(PREFIX)
 	cmake --build $(BUILD)/consumer -j $(JOBS)
 	$(BUILD)/consumer/rhap_consumer
+	cd / && PYTHONPATH=$$(ls -d $(PREFIX)/lib/python3*/dist-packages | head -1) /usr/bin/python3 -c "import rhap; print('installed python module:', rhap.__file__)"
 
 bench: cli
 	cmake --build $(BUILD) -j $(JOBS) --target rhap_benchmarks
