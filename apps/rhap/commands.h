@@ -31,5 +31,7 @@ Command add_sim(CLI::App& root);
 Command add_sweep(CLI::App& root);
 Command add_perceive(CLI::App& root);
 Command add_config(CLI::App& root);
+// `robot spherize` (the returned command is the spherize subcommand).
+Command add_robot(CLI::App& root);
 
 }  // namespace rhap::cli

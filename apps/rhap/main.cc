@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       rhap::cli::add_predict(root),       rhap::cli::add_dataset(root),
       rhap::cli::add_goals(root),         rhap::cli::add_sim(root),
       rhap::cli::add_sweep(root),         rhap::cli::add_perceive(root),
-      rhap::cli::add_config(root),
+      rhap::cli::add_config(root),        rhap::cli::add_robot(root),
   };
   try {
     root.parse(argc, argv);

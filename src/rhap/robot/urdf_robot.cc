@@ -358,6 +358,39 @@ std::vector<BodySphere> parse_spheres(const YAML::Node& doc, const UrdfRobot& ro
   return out;
 }
 
+// The cuRobo-style `collision_spheres: {link_name: [{center: [x, y, z], radius: r}, ...]}`, links
+// in file order, each link's spheres in list order.
+std::vector<BodySphere> parse_curobo_spheres(const YAML::Node& doc, const UrdfRobot& robot,
+                                             const std::string& urdf_where,
+                                             const std::string& yaml_where) {
+  std::vector<BodySphere> out;
+  const std::string cw = yaml_where + ": collision_spheres";
+  const YAML::Node links = doc["collision_spheres"];
+  check(links.IsMap(), cw, "expected a mapping {link_name: [{center: [x, y, z], radius: r}, ...]}");
+  std::set<std::string> seen;
+  for (const auto& kv : links) {
+    check(kv.first.IsScalar(), cw, "keys must be link names");
+    const std::string link = kv.first.Scalar();
+    const std::string lw = cw + "." + link;
+    check(seen.insert(link).second, cw, "link '" + link + "' appears twice");
+    const int li = robot.link_index(link);
+    check(li >= 0, lw, "unknown link '" + link + "' (not in " + urdf_where + ")");
+    const YAML::Node list = kv.second;
+    if (list.IsNull()) continue;  // `link:` with nothing: no spheres
+    check(list.IsSequence(), lw, "expected a list of {center: [x, y, z], radius: r}");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string w = lw + "[" + std::to_string(i) + "]";
+      const YAML::Node s = list[i];
+      check_map_keys(s, {"center", "radius"}, w);
+      const std::vector<double> c = as_numbers(required(s, "center", w), 3, w + ".center");
+      const double r = as_double(required(s, "radius", w), w + ".radius");
+      check(r >= 0.0, w + ".radius", "must be >= 0, got " + format_number(r));
+      out.push_back(BodySphere{li, Vec3(c[0], c[1], c[2]), r});
+    }
+  }
+  return out;
+}
+
 // A planar robot (workspace_dim 2) must keep its spheres, and their motion (∂p_z/∂q = 0), in
 // z = 0: checked at q = 0 and at q_i = 0.3·(i + 1) clamped to the limits.
 void check_planar_spheres(const UrdfRobot& robot, const std::string& yaml_where) {
@@ -392,7 +425,20 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
   UrdfTree tree = walk_tree(*model, urdf_where);
 
   const YAML::Node doc = load_sphere_yaml(spheres_yaml, yaml_where);
-  check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "spheres"}, yaml_where);
+  // The format is told by the top-level key: `spheres` (rhap) or `collision_spheres` (cuRobo).
+  check(doc.IsMap(), yaml_where,
+        "expected a mapping with 'spheres' (rhap format) or 'collision_spheres' (cuRobo format)");
+  const bool curobo = static_cast<bool>(doc["collision_spheres"]);
+  check(!(curobo && doc["spheres"]), yaml_where,
+        "has both 'spheres' (rhap format) and 'collision_spheres' (cuRobo format); keep one");
+  check(curobo || doc["spheres"], yaml_where,
+        "missing key 'spheres' (rhap format) or 'collision_spheres' (cuRobo format)");
+  if (curobo) {
+    check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "collision_spheres"},
+                   yaml_where);
+  } else {
+    check_map_keys(doc, {"name", "workspace_dim", "base", "joints", "spheres"}, yaml_where);
+  }
   if (doc["name"]) robot.name_ = as_string(doc["name"], yaml_where + ": name");
   if (doc["workspace_dim"]) {
     const double wd = as_double(doc["workspace_dim"], yaml_where + ": workspace_dim");
@@ -412,7 +458,8 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
   robot.links_ = std::move(tree.links);
   robot.link_names_ = std::move(tree.link_names);
 
-  robot.spheres_ = parse_spheres(doc, robot, urdf_where, yaml_where);
+  robot.spheres_ = curobo ? parse_curobo_spheres(doc, robot, urdf_where, yaml_where)
+                         : parse_spheres(doc, robot, urdf_where, yaml_where);
   if (robot.workspace_dim_ == 2) check_planar_spheres(robot, yaml_where);
   return robot;
 }

@@ -19,6 +19,11 @@
 //                               #  from the root, siblings by joint name
 //   spheres:                    # required (may be empty)
 //     - {link: link_name, centre: [x, y, z], radius: r}   # centre in the link frame, metres
+// Or, told apart by its top-level key, cuRobo's collision-sphere format (the optional keys above
+// may stand beside it):
+//   collision_spheres:
+//     link_name:
+//       - {center: [x, y, z], radius: r}                   # centre in the link frame, metres
 // Limits come from the URDF <limit> tags (continuous joints: unbounded; velocity 0 or missing:
 // unbounded).
 #include <memory>
