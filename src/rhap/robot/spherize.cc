@@ -340,19 +340,25 @@ LinkSpheres Spherizer::fit(const LinkGeometry& geometry) const {
   const double h = std::cbrt(ext.prod() / params_.fit_samples);
   Eigen::Vector3i n;
   for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::ceil(ext[k] / h)));
-  std::vector<Vec3> points;
-  std::vector<double> radius;
+  std::vector<Vec3> grid;
   for (int i = 0; i < n.x(); ++i) {
     for (int j = 0; j < n.y(); ++j) {
       for (int k = 0; k < n.z(); ++k) {
-        const Vec3 p = lo + Vec3((i + 0.5) * ext.x() / n.x(), (j + 0.5) * ext.y() / n.y(),
-                                 (k + 0.5) * ext.z() / n.z());
-        const double sd = geometry.signed_distance(p);
-        if (sd < 0) {
-          points.push_back(p);
-          radius.push_back(-sd + params_.tolerance_m);
-        }
+        grid.push_back(lo + Vec3((i + 0.5) * ext.x() / n.x(), (j + 0.5) * ext.y() / n.y(),
+                                 (k + 0.5) * ext.z() / n.z()));
       }
+    }
+  }
+  std::vector<double> sd(grid.size());
+  const int n_grid = static_cast<int>(grid.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int g = 0; g < n_grid; ++g) sd[g] = geometry.signed_distance(grid[g]);
+  std::vector<Vec3> points;
+  std::vector<double> radius;
+  for (int g = 0; g < n_grid; ++g) {
+    if (sd[g] < 0) {
+      points.push_back(grid[g]);
+      radius.push_back(-sd[g] + params_.tolerance_m);
     }
   }
   check(!points.empty(), lw,
@@ -370,7 +376,10 @@ LinkSpheres Spherizer::fit(const LinkGeometry& geometry) const {
   // Lazy greedy: stale gains are upper bounds (coverage only grows); ties go to the lower index.
   using Entry = std::pair<int, int>;  // (gain, −index)
   std::priority_queue<Entry> heap;
-  for (int c = 0; c < m; ++c) heap.push({gain(c), -c});
+  std::vector<int> initial(m);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (int c = 0; c < m; ++c) initial[c] = gain(c);
+  for (int c = 0; c < m; ++c) heap.push({initial[c], -c});
   LinkSpheres out;
   out.link = geometry.link;
   out.shapes = static_cast<int>(geometry.shapes.size());
@@ -410,11 +419,19 @@ std::vector<LinkSpheres> Spherizer::fit(const std::vector<LinkGeometry>& links) 
 void Spherizer::measure(const LinkGeometry& geometry, LinkSpheres* fit) const {
   Vec3 lo, hi;
   link_bounds(geometry, &lo, &hi);
+  // Points drawn in sequence (the same for any thread count), then tested in parallel; the
+  // integer counts do not depend on the order of summation.
   Rng rng(params_.seed);
-  int inside = 0, covered = 0;
-  for (int s = 0; s < params_.coverage_samples; ++s) {
-    const Vec3 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
-                 rng.uniform(lo.z(), hi.z()));
+  std::vector<Vec3> samples(params_.coverage_samples);
+  for (Vec3& p : samples) {
+    const double x = rng.uniform(lo.x(), hi.x()), y = rng.uniform(lo.y(), hi.y());
+    p = Vec3(x, y, rng.uniform(lo.z(), hi.z()));
+  }
+  int64_t inside = 0, covered = 0;
+  const int n_samples = params_.coverage_samples;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : inside, covered)
+  for (int s = 0; s < n_samples; ++s) {
+    const Vec3& p = samples[s];
     if (geometry.signed_distance(p) > 0) continue;
     ++inside;
     for (const FitSphere& b : fit->spheres) {
@@ -427,13 +444,17 @@ void Spherizer::measure(const LinkGeometry& geometry, LinkSpheres* fit) const {
   fit->volume_m3 = (hi - lo).prod() * inside / params_.coverage_samples;
   fit->coverage = inside > 0 ? static_cast<double>(covered) / inside : 0.0;
   const std::vector<Vec3> dirs = fibonacci_directions(params_.protrusion_directions);
-  fit->max_protrusion_m = 0.0;
-  for (const FitSphere& b : fit->spheres) {
+  std::vector<double> worst(fit->spheres.size(), 0.0);
+  const int n_spheres = static_cast<int>(fit->spheres.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < n_spheres; ++k) {
+    const FitSphere& b = fit->spheres[k];
     for (const Vec3& u : dirs) {
-      fit->max_protrusion_m =
-          std::max(fit->max_protrusion_m, geometry.signed_distance(b.centre_m + b.radius_m * u));
+      worst[k] = std::max(worst[k], geometry.signed_distance(b.centre_m + b.radius_m * u));
     }
   }
+  fit->max_protrusion_m = 0.0;
+  for (const double w : worst) fit->max_protrusion_m = std::max(fit->max_protrusion_m, w);
 }
 
 std::string spheres_yaml(const std::vector<LinkSpheres>& links, const std::string& header,
