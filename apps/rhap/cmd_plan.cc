@@ -189,10 +189,14 @@ Command add_plan(CLI::App& root) {
   app->add_option("--scene", o->scene, "scene YAML (see examples/scenes/)")->required();
   app->add_option("--robot", o->robot,
                   "hsr, point, point3, planar3 or a .urdf (default: the scene's)");
-  app->add_option("--spheres", o->spheres, "sphere YAML for a URDF robot");
+  app->add_option("--spheres", o->spheres,
+                  "sphere YAML for a URDF robot: rhap's (spheres:) or cuRobo's "
+                  "(collision_spheres:); rhap robot spherize fits one (docs/robots.md)");
   app->add_option("--start", o->start,
-                  "start configuration, e.g. \"0.5, 0.5\" (default: the scene's)");
-  app->add_option("--goal", o->goal, "goal configuration (default: the scene's)");
+                  "start configuration, e.g. \"0.5, 0.5\" (default: the scene's); hsr: x m, "
+                  "y m, θ rad, arm_lift m, arm_flex, arm_roll, wrist_flex, wrist_roll rad");
+  app->add_option("--goal", o->goal,
+                  "goal configuration, in the same order (default: the scene's)");
   app->add_option_function<double>(
       "--time", [o](double v) { o->time_s = v; },
       "total time in s (default: the scene's total_time_s)");

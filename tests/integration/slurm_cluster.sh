@@ -24,7 +24,11 @@ echo "ok: one-node cluster up (munged, slurmctld, slurmd; 2 CPUs)"
 # wait_for JOB: until the job has left the queue (at most 4 minutes).
 wait_for() {
   for _ in $(seq 240); do
-    [ -z "$(timeout 5 squeue -h -j "$1" 2>/dev/null)" ] && return 0
+    # Gone only when squeue answered so (a slow or failed query is not an empty queue); a job
+    # purged from the controller's memory is "Invalid job id".
+    out=$(timeout 10 squeue -h -j "$1" -o %T 2>&1); rc=$?
+    [ $rc = 0 ] && [ -z "$out" ] && return 0
+    grep -q "Invalid job id" <<<"$out" && return 0
     sleep 1
   done
   return 1
@@ -45,7 +49,7 @@ read -r sweep_array sweep_merge < <("$root/tools/slurm/submit.sh" sweep "$dir/sw
 sim_args="--scenario change_of_places --scenario half_wall --method none,rhap --seeds 2"
 read -r sim_array sim_merge < <("$root/tools/slurm/submit.sh" sim "$dir/sim" 4 "$sim_args")
 check '[ -n "$sweep_merge" ] && [ -n "$sim_merge" ]' "submitted two job arrays and their merge jobs"
-wait_for "$sweep_merge" && wait_for "$sim_merge"
+check 'wait_for "$sweep_merge" && wait_for "$sim_merge"' "both merge jobs finished within 4 minutes"
 check '[ "$(ls "$dir"/sweep/part-*.json | wc -l)" = 4 ] && [ "$(ls "$dir"/sim/part-*.json | wc -l)" = 4 ]' \
   "each array ran 4 tasks"
 check '[ -s "$dir/sweep/merged.json" ] && [ -s "$dir/sim/merged.json" ] && [ -s "$dir/sweep/merged.png" ]' \
