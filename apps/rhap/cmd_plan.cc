@@ -2,6 +2,8 @@
 //           [--time S] [--states N] [--preset …] [--csv OUT.csv] [--png OUT.png]
 //           [--mcap OUT.mcap] [--json]
 // One GPMP2 solve on a scene's signed distance field, then a dense collision and velocity check.
+// --png: the field with the plan from above (the base path, or an arm drawn in its workspace),
+// for a 3-D robot a side view (x-z) of its spheres over the obstacles it passes, and a legend.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <sstream>
 
 #include "commands.h"
 #include "config_sections.h"
@@ -22,6 +25,7 @@
 #include "rhap/io/heatmap.h"
 #include "rhap/io/scene.h"
 #include "rhap/planning/planner.h"
+#include "rhap/robot/planar_arm.h"
 #include "rhap/robot/registry.h"
 
 namespace rhap::cli {
@@ -54,11 +58,139 @@ void write_csv(const std::string& path, const planning::Trajectory& t,
   check(out.good(), path, "write failed");
 }
 
+// Colour of the robot at fraction f ∈ [0, 1] of the plan: start green → goal red (BGR).
+cv::Scalar plan_colour(double f) { return cv::Scalar(0, 170.0 * (1 - f), 230.0 * f); }
+
+// Support-state indices of up to n snapshots, evenly spaced, the first and the last included.
+std::vector<int> snapshot_states(const planning::Trajectory& t, int n) {
+  std::vector<int> k;
+  const int m = std::min(n, t.size());
+  for (int i = 0; i < m; ++i) {
+    const int s = m == 1 ? 0 : static_cast<int>(std::lround(i * (t.size() - 1.0) / (m - 1)));
+    if (k.empty() || k.back() != s) k.push_back(s);
+  }
+  return k;
+}
+
+void put_text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
+              cv::Scalar colour = cv::Scalar(30, 30, 30)) {
+  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+std::string metres(double v) {
+  std::ostringstream s;
+  s << std::setprecision(3) << (std::abs(v) < 1e-9 ? 0.0 : v);
+  return s.str();
+}
+
+// Side view (x right, z up, equal scale) of the robot's spheres at snapshots along the plan, over
+// the obstacles whose voxels lie in the y band the robot sweeps: the arm's reach over the table.
+cv::Mat draw_side_view(const grid::OccupancyGrid3& occ, const planning::Trajectory& t,
+                       const robot::RobotModel& robot, int width_px) {
+  std::vector<Vec3> c;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, z1 = 0.5;
+  for (int k = 0; k < t.size(); ++k) {
+    robot.sphere_centres(t.q(k), &c);
+    for (size_t s = 0; s < c.size(); ++s) {
+      const double r = robot.spheres()[s].radius_m;
+      x0 = std::min(x0, c[s].x() - r), x1 = std::max(x1, c[s].x() + r);
+      y0 = std::min(y0, c[s].y() - r), y1 = std::max(y1, c[s].y() + r);
+      z1 = std::max(z1, c[s].z() + r);
+    }
+  }
+  x0 -= 0.6, x1 += 0.6;
+  const auto& g = occ.geometry();
+  const Vec3 v = g.voxel_size_m;
+  // Obstacles in the band: their tops raise the picture's ceiling.
+  struct Box {
+    double xa, xb, za, zb;
+  };
+  std::vector<Box> boxes;
+  for (int64_t l = 0; l < occ.count(); ++l) {
+    if (occ[l] == 0) continue;
+    const Veci<3> i = g.unravel(l);
+    const double x = g.origin_m.x() + i.x() * v.x(), y = g.origin_m.y() + i.y() * v.y(),
+                 z = g.origin_m.z() + i.z() * v.z();
+    if (y + v.y() / 2 < y0 || y - v.y() / 2 > y1 || x + v.x() / 2 < x0 || x - v.x() / 2 > x1)
+      continue;
+    boxes.push_back({x - v.x() / 2, x + v.x() / 2, z - v.z() / 2, z + v.z() / 2});
+    z1 = std::max(z1, z + v.z() / 2);
+  }
+  z1 += 0.2;
+  const double z0 = std::min(0.0, g.origin_m.z() - v.z() / 2);
+  const int left = 60, right = 20, top = 28, bottom = 40;
+  const double ppm = (width_px - left - right) / (x1 - x0);
+  const int h = top + bottom + static_cast<int>(std::ceil((z1 - z0) * ppm));
+  cv::Mat img(h, width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto px = [&](double x, double z) {
+    return cv::Point(left + static_cast<int>(std::lround((x - x0) * ppm)),
+                     top + static_cast<int>(std::lround((z1 - z) * ppm)));
+  };
+  cv::rectangle(img, px(x0, z1), px(x1, z0), cv::Scalar(245, 240, 235), -1);
+  for (const Box& b : boxes)
+    cv::rectangle(img, px(std::max(b.xa, x0), b.zb), px(std::min(b.xb, x1), b.za),
+                  cv::Scalar(90, 90, 90), -1);
+  cv::line(img, px(x0, 0), px(x1, 0), cv::Scalar(60, 60, 60), 1);  // the floor
+  // Ticks every metre along x, every 0.5 m along z.
+  for (double x = std::ceil(x0); x <= x1; x += 1.0) {
+    cv::line(img, px(x, z0), px(x, z0) + cv::Point(0, 5), cv::Scalar(30, 30, 30), 1);
+    put_text(img, metres(x), px(x, z0) + cv::Point(-8, 20), 0.4);
+  }
+  for (double z = std::ceil(z0 * 2) / 2; z <= z1; z += 0.5) {
+    cv::line(img, px(x0, z), px(x0, z) - cv::Point(5, 0), cv::Scalar(30, 30, 30), 1);
+    put_text(img, metres(z), px(x0, z) + cv::Point(-38, 4), 0.4);
+  }
+  put_text(img, "x (m)", cv::Point(width_px - right - 40, h - 4), 0.4);
+  put_text(img, "z (m)", cv::Point(4, top - 8), 0.4);
+  put_text(img,
+           "side view (x-z): robot at " + std::to_string(snapshot_states(t, 5).size()) +
+               " times, obstacles with y in [" + metres(y0) + ", " + metres(y1) + "] m",
+           cv::Point(left, top - 8), 0.45);
+  const std::vector<int> snaps = snapshot_states(t, 5);
+  for (size_t i = 0; i < snaps.size(); ++i) {
+    const double f = snaps.size() == 1 ? 0.0 : static_cast<double>(i) / (snaps.size() - 1);
+    const bool end = i == 0 || i + 1 == snaps.size();
+    robot.sphere_centres(t.q(snaps[i]), &c);
+    for (size_t s = 0; s < c.size(); ++s)
+      cv::circle(img, px(c[s].x(), c[s].z()),
+                 std::max(1, static_cast<int>(std::lround(robot.spheres()[s].radius_m * ppm))),
+                 plan_colour(f), end ? 2 : 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, px(x0, z1), px(x1, z0), cv::Scalar(30, 30, 30), 1);
+  return img;
+}
+
+// A strip naming what the marks mean.
+cv::Mat draw_legend(int width_px, const std::string& path_name, bool snapshots) {
+  cv::Mat img(30, width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  int x = 12;
+  const int y = 15;
+  auto item = [&](const std::string& text) {
+    put_text(img, text, cv::Point(x, y + 5));
+    int base = 0;
+    x += cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base).width + 22;
+  };
+  cv::circle(img, cv::Point(x + 5, y), 5, plan_colour(0), -1), x += 14, item("start");
+  cv::circle(img, cv::Point(x + 5, y), 5, plan_colour(1), -1), x += 14, item("goal");
+  cv::line(img, cv::Point(x, y), cv::Point(x + 22, y), cv::Scalar(255, 0, 255), 2), x += 28;
+  item(path_name);
+  cv::circle(img, cv::Point(x + 6, y), 6, cv::Scalar(150, 150, 150), 1, cv::LINE_AA), x += 16;
+  item("robot spheres along the plan");
+  if (snapshots) {
+    for (int i = 0; i < 5; ++i)
+      cv::circle(img, cv::Point(x + 5 + 9 * i, y), 4, plan_colour(i / 4.0), 2, cv::LINE_AA);
+    x += 52;
+    item("robot at times from start to goal");
+  }
+  return img;
+}
+
 void draw_plan(const std::string& path, const grid::Grid<float, 2>& floor_sdf,
                const planning::Trajectory& t, const robot::RobotModel& robot,
-               const planning::PlanResult& res) {
+               const planning::PlanResult& res, const io::Scene& scene) {
   io::HeatmapOptions h;
-  h.title = std::string("plan: ") + planning::to_string(res.status) + ", " + robot.name();
+  h.title = std::string("plan: ") + planning::to_string(res.status) + ", " + robot.name() +
+            (robot.workspace_dim() == 3 ? " (top view)" : "");
   io::HeatmapCanvas c = io::render_distance_heatmap(floor_sdf, h);
   cv::Mat overlay = c.image.clone();
   std::vector<Vec3> centres;
@@ -71,18 +203,56 @@ void draw_plan(const std::string& path, const grid::Grid<float, 2>& floor_sdf,
     }
   }
   cv::addWeighted(overlay, 0.35, c.image, 0.65, 0.0, c.image);
+  // The path: the base for a mobile base, else the last sphere (the tip of an arm; a point
+  // robot's only sphere) — joint angles are not positions.
+  const bool mobile = robot.base_type() == robot::BaseType::kPlanarSE2;
+  const bool many = robot.spheres().size() > 1;
+  auto path_point = [&](const VecX& q) -> Vec2 {
+    if (mobile || robot.spheres().empty()) return q.head<2>();
+    robot.sphere_centres(q, &centres);
+    return centres.back().head<2>();
+  };
+  // Snapshots of the robot: an arm's links (planar arm) or its spheres, start green → goal red.
+  const std::vector<int> snaps = snapshot_states(t, many ? 5 : 2);
+  const auto* arm = dynamic_cast<const robot::PlanarArm*>(&robot);
+  for (size_t i = 0; many && i < snaps.size(); ++i) {
+    const double f = snaps.size() == 1 ? 0.0 : static_cast<double>(i) / (snaps.size() - 1);
+    const bool end = i == 0 || i + 1 == snaps.size();
+    const VecX q = t.q(snaps[i]);
+    if (arm != nullptr) {
+      std::vector<cv::Point> pts = {c.world_to_pixel(arm->params().base_xy_m)};
+      for (const auto& pose : arm->link_poses(q))
+        pts.push_back(c.world_to_pixel(pose.translation().head<2>()));
+      cv::polylines(c.image, pts, false, plan_colour(f), end ? 4 : 2, cv::LINE_AA);
+      for (const auto& p : pts) cv::circle(c.image, p, end ? 4 : 3, cv::Scalar(40, 40, 40), -1);
+    } else {
+      robot.sphere_centres(q, &centres);
+      for (size_t s = 0; s < centres.size(); ++s)
+        cv::circle(
+            c.image, c.world_to_pixel(centres[s].head<2>()),
+            std::max(1, static_cast<int>(robot.spheres()[s].radius_m * c.pixels_per_metre())),
+            plan_colour(f), end ? 2 : 1, cv::LINE_AA);
+    }
+  }
   VecX q;
   cv::Point prev;
   const int steps = 10 * (t.size() - 1);
   for (int i = 0; i <= steps; ++i) {
     t.at(t.t0_s + t.duration_s() * i / steps, &q);
-    const cv::Point p = c.world_to_pixel(q.head<2>());
+    const cv::Point p = c.world_to_pixel(path_point(q));
     if (i > 0) cv::line(c.image, prev, p, cv::Scalar(255, 0, 255), 2, cv::LINE_AA);
     prev = p;
   }
-  cv::circle(c.image, c.world_to_pixel(t.q(0).head<2>()), 5, cv::Scalar(0, 200, 0), -1);
-  cv::circle(c.image, c.world_to_pixel(t.q(t.size() - 1).head<2>()), 5, cv::Scalar(0, 0, 255), -1);
-  io::write_png(path, c.image);
+  cv::circle(c.image, c.world_to_pixel(path_point(t.q(0))), 5, plan_colour(0), -1);
+  cv::circle(c.image, c.world_to_pixel(path_point(t.q(t.size() - 1))), 5, plan_colour(1), -1);
+  std::vector<cv::Mat> parts = {c.image};
+  if (robot.workspace_dim() == 3)
+    parts.push_back(draw_side_view(io::rasterise3(scene), t, robot, c.image.cols));
+  parts.push_back(
+      draw_legend(c.image.cols, mobile ? "base path" : (many ? "tip path" : "path"), many));
+  cv::Mat out;
+  cv::vconcat(parts, out);
+  io::write_png(path, out);
 }
 
 template <int D>
@@ -138,7 +308,7 @@ int run_plan(const PlanOptions& o) {
   const planning::PlanResult res =
       planar ? solve<2>(o, scene, robot, r, &floor_sdf) : solve<3>(o, scene, robot, r, &floor_sdf);
   if (!o.csv.empty()) write_csv(o.csv, res.trajectory, *robot);
-  if (!o.png.empty()) draw_plan(o.png, floor_sdf, res.trajectory, *robot, res);
+  if (!o.png.empty()) draw_plan(o.png, floor_sdf, res.trajectory, *robot, res, scene);
   nlohmann::json j = {{"scene", scene.name},
                       {"robot", robot->name()},
                       {"status", planning::to_string(res.status)},

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # rhap plan with a robot from URDF + sphere YAML: the HSR-like URDF on hsr_table_reach must plan
 # collision-free (JSON collision_free: true, exit 0), and, being the same kinematics and spheres
-# as the built-in hsr preset, reach the same iterations and final cost (1e-6 relative). Skips (77)
-# when the example files or /usr/bin/python3 are absent.
+# as the built-in hsr preset, reach the same iterations and final cost (1e-6 relative); the hsr
+# --png holds a side view below the top view (taller than wide). Skips (77) when the example files
+# or /usr/bin/python3 are absent.
 set -euo pipefail
 rhap=$1
 src=$2
@@ -15,15 +16,18 @@ for f in "$scene" "$urdf" "$spheres" "$py"; do
 done
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
 "$rhap" plan --scene "$scene" --robot "$urdf" --spheres "$spheres" --json > "$dir/urdf.json"
-"$rhap" plan --scene "$scene" --robot hsr --json > "$dir/hsr.json"
-$py - "$dir/urdf.json" "$dir/hsr.json" <<'PY'
-import json, sys
+"$rhap" plan --scene "$scene" --robot hsr --json --png "$dir/hsr.png" > "$dir/hsr.json"
+$py - "$dir/urdf.json" "$dir/hsr.json" "$dir/hsr.png" <<'PY'
+import json, struct, sys
 u, h = (json.load(open(p)) for p in sys.argv[1:3])
 ok = True
 def need(cond, what):
     global ok
     print(("ok: " if cond else "FAIL: ") + what)
     ok &= cond
+# PNG IHDR: width and height; the side view below the top view makes the picture taller than wide.
+width, height = struct.unpack(">II", open(sys.argv[3], "rb").read()[16:24])
+need(height > width * 1.2, f"plan --png holds a side view below the top view ({width} x {height} px)")
 need(u["collision_free"] is True and u["status"] == "collision_free",
      f"URDF robot '{u['robot']}' plans collision-free ({u['message']})")
 need(u["iterations"] == h["iterations"],
