@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
 
 #include "replay_template.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/collapse.h"
+#include "rhap/robot/registry.h"
 #include "rhap/sim/run_summary.h"
 
 namespace rhap::cli {
@@ -51,7 +54,17 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
   j["composite_dt"] = 0.5;
   j["frame_period"] = 0.2;
   j["summary"] = summary;
-  for (const auto& sc : scenarios) j["maps"][sc.name] = floor_map(sc);
+  // The scenarios' robots, for the side view: sphere centres from each frame's q (a robot that
+  // cannot be built is drawn from above only).
+  std::map<std::string, std::shared_ptr<const robot::RobotModel>> robots;
+  for (const auto& sc : scenarios) {
+    j["maps"][sc.name] = floor_map(sc);
+    try {
+      robots[sc.name] = robot::make_robot(sc.robot);
+    } catch (const std::exception&) {
+      robots[sc.name] = nullptr;
+    }
+  }
   j["runs"] = nlohmann::json::array();
   for (const auto& r : runs) {
     nlohmann::json run;
@@ -63,12 +76,26 @@ nlohmann::json replay_json(const std::vector<io::Scenario>& scenarios,
     for (auto& [k, v] : run["metrics"].items())
       if (v.is_number_float()) v = std::isfinite(v.get<double>()) ? r3(v.get<double>()) : -1.0;
     nlohmann::json frames = nlohmann::json::array();
+    const auto found = robots.find(r.scenario);
+    const robot::RobotModel* robot = found == robots.end() ? nullptr : found->second.get();
+    std::vector<Vec3> centres;
     for (const auto& f : r.frames) {
       nlohmann::json fj;
       fj["t"] = r3(f.t_s);
       nlohmann::json spheres = nlohmann::json::array();
       for (const Vec3& s : f.spheres) spheres.push_back({r3(s.x()), r3(s.y()), r3(s.z())});
       fj["spheres"] = spheres;
+      // Side view in the robot's frame: [forward of the base, height, radius] per sphere.
+      if (robot != nullptr && robot->base_type() == robot::BaseType::kPlanarSE2 &&
+          f.q.size() == robot->dof() && f.q.allFinite()) {
+        robot->sphere_centres(f.q, &centres);
+        const Vec2 heading(std::cos(f.q[2]), std::sin(f.q[2]));
+        nlohmann::json side = nlohmann::json::array();
+        for (size_t k = 0; k < centres.size(); ++k)
+          side.push_back({r3((centres[k].head<2>() - f.q.head<2>()).dot(heading)),
+                          r3(centres[k].z()), r3(robot->spheres()[k].radius_m)});
+        fj["side"] = side;
+      }
       nlohmann::json people = nlohmann::json::array();
       for (const Vec2& p : f.people) people.push_back(xy(p));
       fj["people"] = people;

@@ -28,6 +28,8 @@ assert len(j[\"runs\"])==4 and \"cycle_median_ms\" not in j[\"runs\"][0]"' \
 check 'grep -q "runs" "$dir/err.txt"' "progress on stderr"
 check '[ -s "$dir/replay.html" ] && ! grep -q "https\?://" "$dir/replay.html"' \
   "replay written, self-contained (no network references)"
+check 'grep -q "id=\"colour-scale\"" "$dir/replay.html" && grep -q "drawFrameOfReference" "$dir/replay.html" && grep -q "\"side\":\[\[" "$dir/replay.html"' \
+  "replay has the colour scale in metres, the scale bar and axes, and side-view spheres per frame"
 "$rhap" sim --scenario "$src/examples/scenarios/multi_goal.yaml" --method rhap --seeds 1 \
   >"$dir/table.txt" 2>/dev/null
 check 'grep -q "multi_goal" "$dir/table.txt" && grep -q "rhap" "$dir/table.txt"' \
