@@ -3,15 +3,21 @@
 //                     [--tracks-csv OUT.csv]
 // rhap perceive predict [--camera static|robot|both] [--minutes M] [--walkers N] [--backend …]
 //                       [--seed N] [--json]
+// The defaults of eval and predict are sized for a first try (truth back-end, 8 s per sequence;
+// one static camera for 1 min): each finishes in well under a minute on a 2-core machine. Both
+// print what they will run and about how long it takes on stderr before they start.
 // rhap perceive frame --scenario NAME --time S --out OUT.png [--camera …] [--labels] [--json]
 // Person perception on rendered sequences modelled on the KTP tasks: CLEAR-MOT of the tracks and
 // of the raw detections against the rendered ground truth, in the paper's table layout.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.h"
 #include "rhap/core/error.h"
@@ -29,11 +35,11 @@ namespace {
 
 struct PerceiveOptions {
   std::vector<std::string> scenarios;
-  std::string backend;  // "" = dnn where its models are present, else truth
+  std::string backend = "truth";
   std::string camera = "robot";
   int detect_every = 1;
   bool head = false;
-  double duration_s = 0.0;
+  double duration_s = 8.0;  // eval: seconds per sequence; 0 = the whole sequence (20 s)
   int seed = 1;
   bool json = false;
   std::string tracks_csv;
@@ -42,8 +48,8 @@ struct PerceiveOptions {
   std::string out;
   bool labels = false;
   // predict
-  std::string predict_camera = "both";
-  double minutes = 5.0;
+  std::string predict_camera = "static";
+  double minutes = 1.0;
   int walkers = 2;
 };
 
@@ -60,15 +66,20 @@ const PaperRow kPaper[] = {
     {"group", 0.198, 0.181, 59.4, 47.91, 1.7, 9.1, 15.8, 42.53},
 };
 
-std::string default_backend() {
-  try {
-    perception::make_segmenter("dnn");
-    return "dnn";
-  } catch (const Error& e) {
-    std::cerr << "rhap perceive: the dnn back-end is not available (" << e.what()
-              << "); using --backend truth\n";
-    return "truth";
-  }
+// Rough wall time of a rendered and perceived frame on this 2-core machine (measured: render
+// ≈ 50 ms; segmentation ≈ 1 ms truth, ≈ 300 ms dnn or hog), for the cost printed up front.
+double seconds_per_frame(const std::string& backend, int detect_every) {
+  const double segment_s = backend == "truth" ? 0.002 : 0.3;
+  return 0.05 + segment_s / std::max(1, detect_every);
+}
+
+std::string about(double seconds) {
+  std::ostringstream os;
+  if (seconds < 90)
+    os << "about " << std::max(5, static_cast<int>(std::lround(seconds / 5) * 5)) << " s";
+  else
+    os << "about " << std::lround(seconds / 60) << " min";
+  return os.str();
 }
 
 sim::SequenceCamera parse_camera(const std::string& c) {
@@ -105,8 +116,22 @@ int run_eval(const PerceiveOptions& o) {
   if (names.empty() || (names.size() == 1 && names[0] == "all"))
     names = sim::perception_sequence_names();
   const sim::SequenceCamera camera = parse_camera(o.camera);
-  const std::string backend = o.backend.empty() ? default_backend() : o.backend;
+  const std::string& backend = o.backend;
   const sim::PerceptionEvalParams base = eval_params(o);
+  {
+    check(o.duration_s >= 0, "--duration", "must be ≥ 0 (0 = the whole sequence)");
+    const double seq_s = o.duration_s > 0 ? o.duration_s : 20.0;
+    const int frames = static_cast<int>(std::floor(seq_s * 15.0)) + 1;  // 15 Hz sequences
+    const double cost = static_cast<double>(names.size()) * frames *
+                        seconds_per_frame(backend, o.detect_every);
+    std::cerr << "rhap perceive eval: " << names.size() << " sequence(s) x " << frames
+              << " frames, back-end " << backend << ", " << o.camera << " camera: "
+              << about(cost) << " here";
+    if (o.duration_s > 0 && o.duration_s < 20) std::cerr << "; --duration 20 for whole sequences";
+    if (backend == "truth") std::cerr << "; --backend dnn for the detector (~0.35 s a frame)";
+    if (cost > 90) std::cerr << "; the defaults (truth, --duration 8) take about 25 s";
+    std::cerr << "\n";
+  }
   std::vector<sim::PerceptionEvalResult> results;
   for (const std::string& name : names) {
     const sim::PerceptionSequence seq = sim::make_perception_sequence(name, camera, o.seed);
@@ -236,10 +261,24 @@ int run_predict(const PerceiveOptions& o) {
   check(o.minutes > 0 && o.minutes <= 120, "--minutes", "must lie in (0, 120]");
   check(o.predict_camera == "static" || o.predict_camera == "robot" || o.predict_camera == "both",
         "--camera", "'" + o.predict_camera + "' is not one of static, robot, both");
-  const std::string backend = o.backend.empty() ? default_backend() : o.backend;
+  const std::string& backend = o.backend;
   std::vector<sim::SequenceCamera> cameras;
   if (o.predict_camera != "robot") cameras.push_back(sim::SequenceCamera::kStatic);
   if (o.predict_camera != "static") cameras.push_back(sim::SequenceCamera::kRobot);
+  {
+    const int frames = static_cast<int>(std::floor(60.0 * o.minutes * 10.0)) + 1;  // 10 Hz
+    const double cost = static_cast<double>(cameras.size()) * frames *
+                            seconds_per_frame(backend, o.detect_every) +
+                        5.0;  // the predictors' evaluation
+    std::cerr << "rhap perceive predict: " << o.predict_camera << " camera"
+              << (cameras.size() > 1 ? "s" : "") << ", " << o.minutes << " min (" << frames
+              << " frames" << (cameras.size() > 1 ? " each" : "") << "), back-end " << backend
+              << ": " << about(cost) << " here";
+    if (o.predict_camera != "both") std::cerr << "; --camera both for the robot camera too";
+    if (backend == "truth") std::cerr << "; --backend dnn for the detector (~0.35 s a frame)";
+    if (cost > 90) std::cerr << "; the defaults (static, 1 min, truth) take about 30 s";
+    std::cerr << "\n";
+  }
   CvmPredictor cvm(SingleSample::kStationary);
   LvmPredictor lvm(SingleSample::kStationary);
   GpPredictor gp(GpPredictorParams::paper_oxford_ihm());
@@ -314,6 +353,9 @@ int run_predict(const PerceiveOptions& o) {
                            {"ade_m", c.agent_ade_m.mean()},
                            {"fde_m", c.agent_fde_m.mean()}});
       j.push_back({{"source", r.source},
+                   {"backend", backend},
+                   {"minutes", o.minutes},
+                   {"walkers", o.walkers},
                    {"position_error_m", r.error_m},
                    {"perceived_samples", r.samples},
                    {"truth_samples", r.truth_samples},
@@ -352,12 +394,15 @@ Command add_perceive(CLI::App& root) {
   eval->add_option("--scenario", o->scenarios,
                    "back_and_forth, random_walk, side_by_side, running, group or all (default)");
   eval->add_option("--backend", o->backend,
-                   "truth, dnn or hog (default: dnn where its model files are present)");
+                   "truth (rendered labels), dnn (CenterNet + selfie, needs the models) or hog")
+      ->capture_default_str();
   eval->add_option("--camera", o->camera, "robot (HSR head camera, moving) or static");
   eval->add_option("--detect-every", o->detect_every,
                    "run the segmenter on every N-th frame, track in between");
   eval->add_flag("--head", o->head, "head positions (top 10 % of the mask + 12.5 cm)");
-  eval->add_option("--duration", o->duration_s, "seconds per sequence (default: its own, 20 s)");
+  eval->add_option("--duration", o->duration_s,
+                   "seconds per sequence; 20 or 0 = the whole sequence (the published tables)")
+      ->capture_default_str();
   eval->add_option("--seed", o->seed, "random walks and render noise");
   eval->add_option("--tracks-csv", o->tracks_csv, "write the perceived tracks");
   eval->add_flag("--json", o->json, "print JSON");
@@ -377,7 +422,8 @@ Command add_perceive(CLI::App& root) {
       ->capture_default_str();
   predict->add_option("--walkers", o->walkers, "people in the arena")->capture_default_str();
   predict->add_option("--backend", o->backend,
-                      "truth, dnn or hog (default: dnn where its model files are present)");
+                      "truth (rendered labels), dnn (CenterNet + selfie, needs the models) or hog")
+      ->capture_default_str();
   predict->add_option("--detect-every", o->detect_every, "segment every N-th frame");
   predict->add_option("--seed", o->seed, "walkers and render noise");
   predict->add_flag("--json", o->json, "print JSON");

@@ -33,6 +33,7 @@ struct Runner {
   const DistanceBenchOptions& options;
   int threads;
   DistanceBenchReport& report;
+  double budget_ms;
 
   BenchRow& add(const std::string& group, const std::string& scene, const std::string& method,
                 int t, const Timing& timing, double voxels) {
@@ -52,7 +53,7 @@ struct Runner {
     if (options.progress) options.progress(what);
   }
   Timing time(const std::function<void()>& fn, int min_reps = 3) const {
-    return time_it(fn, min_reps, options.budget_ms);
+    return time_it(fn, min_reps, budget_ms);
   }
 };
 
@@ -254,8 +255,14 @@ void bench_composite(Runner& r) {
 
 DistanceBenchReport run_distance_bench(const DistanceBenchOptions& options) {
   DistanceBenchReport report;
-  Runner r{options, options.threads > 0 ? options.threads : num_threads(), report};
+  check(options.budget_ms >= 0, "bench distance", "--budget-ms must be > 0");
+  const double budget_ms = options.budget_ms > 0 ? options.budget_ms
+                           : options.quick       ? kQuickBudgetMs
+                                                 : kDefaultBudgetMs;
+  Runner r{options, options.threads > 0 ? options.threads : num_threads(), report, budget_ms};
   report.threads = r.threads;
+  report.quick = options.quick;
+  report.budget_ms = budget_ms;
   const std::string& only = options.only;
   check(only.empty() || only == "edt3d" || only == "edt2d" || only == "composite", "bench distance",
         "--only must be edt3d, edt2d or composite, not '" + only + "'");
@@ -319,7 +326,11 @@ nlohmann::json to_json(const DistanceBenchReport& report) {
                        {"at_most", t.at_most},
                        {"met", t.met}});
   }
-  return {{"threads", report.threads}, {"rows", rows}, {"targets", targets}};
+  return {{"threads", report.threads},
+          {"quick", report.quick},
+          {"budget_ms", report.budget_ms},
+          {"rows", rows},
+          {"targets", targets}};
 }
 
 }  // namespace rhap::bench

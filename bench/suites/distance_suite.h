@@ -13,10 +13,14 @@ namespace rhap::bench {
 struct DistanceBenchOptions {
   bool quick = false;      // small sizes only (seconds instead of minutes)
   int threads = 0;         // threads for the parallel runs; 0 = all available
-  double budget_ms = 800;  // time budget per measured case (at least 3 repetitions)
+  double budget_ms = 0;    // time budget per measured case (at least 3 repetitions);
+                           // 0 = kDefaultBudgetMs, or kQuickBudgetMs with quick
   std::string only;        // run one group only: "edt3d", "edt2d" or "composite" ("" = all)
   std::function<void(const std::string&)> progress;  // called before each case (stderr)
 };
+
+inline constexpr double kDefaultBudgetMs = 800.0;
+inline constexpr double kQuickBudgetMs = 100.0;  // --quick: the same rows in about 10 s
 
 struct BenchRow {
   std::string group;   // "edt3d", "edt2d", "composite", "query"
@@ -49,6 +53,8 @@ struct DistanceBenchReport {
   std::vector<BenchRow> rows;
   std::vector<BenchTarget> targets;
   int threads = 1;
+  bool quick = false;
+  double budget_ms = 0.0;  // the budget per case that was used
 };
 
 DistanceBenchReport run_distance_bench(const DistanceBenchOptions& options);
