@@ -1,7 +1,7 @@
 // rhap dataset generate --arena oxford-ihm --minutes M --seed S OUT.csv [--walkers N]
 //                       [--map MAP.yaml] [--png OUT.png] [--json]
-// rhap goals discover --dataset PATH [--png heatmap.png] [--true-goals FILE] [--json]
-// Oxford-IHM-like recordings from simulated walkers, and goal discovery on any dataset.
+// rhap goals discover --dataset PATH [--png heatmap.png [--map MAP.yaml]] [--true-goals FILE]
+// [--json] Oxford-IHM-like recordings from simulated walkers, and goal discovery on any dataset.
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -115,10 +115,41 @@ struct DiscoverOptions {
   bool json = false;
 };
 
+// The map's obstacle cells on the picture where no visits were counted (the light grey "none"
+// cells), so the visits stay on top and the reader sees where the walls are.
+void draw_map_under(const io::PredictionMap& m, io::HeatmapCanvas* c) {
+  const cv::Vec3b none(235, 235, 235), wall(120, 120, 120);
+  const auto& g = m.occupancy.geometry();
+  const cv::Rect area(c->map_left_px, c->map_top_px, c->geometry.size.x() * c->scale_px,
+                      c->geometry.size.y() * c->scale_px);
+  const Vec2 half = g.voxel_size_m / 2;
+  for (int y = 0; y < g.size.y(); ++y)
+    for (int x = 0; x < g.size.x(); ++x) {
+      if (m.occupancy.at(Vec2i(x, y)) == 0) continue;
+      const Vec2 p = g.origin_m + Vec2(x * g.voxel_size_m.x(), y * g.voxel_size_m.y());
+      const cv::Point a = c->world_to_pixel(p - half), b = c->world_to_pixel(p + half);
+      const cv::Rect r = cv::Rect(cv::Point(std::min(a.x, b.x), std::min(a.y, b.y)),
+                                  cv::Point(std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1)) &
+                         area;
+      for (int v = r.y; v < r.y + r.height; ++v)
+        for (int u = r.x; u < r.x + r.width; ++u)
+          if (c->image.at<cv::Vec3b>(v, u) == none) c->image.at<cv::Vec3b>(v, u) = wall;
+    }
+}
+
 int run_discover(const DiscoverOptions& o) {
   DatasetOptions opts = o.data;
   opts.goals_path.clear();  // always discover
-  const DatasetInput in = load_dataset_input(opts, false);
+  // The picture's map: --map, else the map `dataset generate` wrote beside the tracks.
+  if (!o.png.empty() && opts.map_path.empty()) {
+    const std::filesystem::path beside =
+        std::filesystem::path(opts.path).replace_extension(".map.yaml");
+    if (std::filesystem::exists(beside)) {
+      opts.map_path = beside.string();
+      std::cerr << "rhap: drawing the map " << opts.map_path << " under the visits (--map)\n";
+    }
+  }
+  const DatasetInput in = load_dataset_input(opts, !o.png.empty());
   const prediction::GoalMap& map = *in.goal_map;
   const std::vector<prediction::Goal> goals = map.goals();
   std::vector<Vec2> truth;
@@ -164,8 +195,10 @@ int run_discover(const DiscoverOptions& o) {
     io::HeatmapOptions h;
     h.counts = true;
     h.unit = "visits";
-    h.title = "goal discovery: " + in.dataset.name + " (o found, x true)";
+    h.title = "goal discovery: " + in.dataset.name + " (o found, x true" +
+              (in.map ? ", grey: the map's obstacles)" : ")");
     io::HeatmapCanvas c = io::render_distance_heatmap(map.visits(), h);
+    if (in.map) draw_map_under(*in.map, &c);
     for (const auto& g : goals)
       cv::circle(c.image, c.world_to_pixel(g.position_m), 9, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
     for (const Vec2& t : truth)
@@ -204,8 +237,10 @@ Command add_goals(CLI::App& root) {
   app->require_subcommand(1);
   auto o = std::make_shared<DiscoverOptions>();
   CLI::App* d = app->add_subcommand("discover", "Find goals where people slow down (paper)");
-  o->data.add_to(d, false);
-  d->add_option("--png", o->png, "draw the visit heatmap with the found (and true) goals");
+  o->data.add_to(d, true);
+  d->add_option("--png", o->png,
+                "draw the visit heatmap with the found (and true) goals over the map (--map, "
+                "else DATASET.map.yaml when it exists)");
   d->add_option("--true-goals", o->true_goals, "true goals, `x y` per line, to compare");
   d->add_option("--speed-threshold", o->data.goal_map.speed_threshold_mps,
                 "v_thres: slower samples count as visits (m/s)")

@@ -14,6 +14,74 @@ const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},  
                                {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
                                {34, 189, 188},  {207, 190, 23}};
 
+// Per-series line style, so that overlapping lines stay distinguishable: a dash pattern (on/off
+// lengths in pixels; empty = solid), a marker shape, and a width that narrows with the index so a
+// later series drawn over an earlier one leaves the earlier one's edges visible.
+struct SeriesStyle {
+  std::vector<double> dash;
+  int marker = 0;  // 0 disc, 1 square, 2 triangle, 3 diamond, 4 plus, 5 cross
+  int width = 2;
+};
+SeriesStyle style_of(size_t k) {
+  static const std::vector<std::vector<double>> dashes = {{}, {12, 6}, {3, 5}, {12, 5, 3, 5}};
+  SeriesStyle st;
+  st.dash = dashes[k % dashes.size()];
+  st.marker = static_cast<int>(k % 6);
+  st.width = std::max(1, 4 - static_cast<int>(k) / 3);  // 4 4 4 3 3 3 2 2 2 1 …
+  return st;
+}
+
+// A line with a dash pattern; `phase` carries the pattern's position from segment to segment.
+void dashed_line(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& c, const SeriesStyle& st,
+                 double* phase) {
+  if (st.dash.empty()) {
+    cv::line(img, a, b, c, st.width, cv::LINE_AA);
+    return;
+  }
+  double period = 0;
+  for (double d : st.dash) period += d;
+  const cv::Point2d d(b - a);
+  const double len = std::hypot(d.x, d.y);
+  double t = 0;
+  while (t < len) {
+    double pos = std::fmod(*phase + t, period);
+    size_t i = 0;
+    while (pos >= st.dash[i]) pos -= st.dash[i], i = (i + 1) % st.dash.size();
+    const double run = std::min(st.dash[i] - pos, len - t);
+    if (i % 2 == 0) {
+      const cv::Point2d p = cv::Point2d(a) + d * (t / len),
+                        q = cv::Point2d(a) + d * ((t + run) / len);
+      cv::line(img, cv::Point(cvRound(p.x), cvRound(p.y)), cv::Point(cvRound(q.x), cvRound(q.y)), c,
+               st.width, cv::LINE_AA);
+    }
+    t += std::max(run, 1e-3);
+  }
+  *phase = std::fmod(*phase + len, period);
+}
+
+void draw_marker(cv::Mat& img, cv::Point q, const cv::Scalar& c, int marker) {
+  switch (marker) {
+    case 0:
+      cv::circle(img, q, 4, c, -1, cv::LINE_AA);
+      break;
+    case 1:
+      cv::rectangle(img, q - cv::Point(4, 4), q + cv::Point(4, 4), c, 2, cv::LINE_AA);
+      break;
+    case 2:
+      cv::drawMarker(img, q, c, cv::MARKER_TRIANGLE_UP, 11, 2, cv::LINE_AA);
+      break;
+    case 3:
+      cv::drawMarker(img, q, c, cv::MARKER_DIAMOND, 11, 2, cv::LINE_AA);
+      break;
+    case 4:
+      cv::drawMarker(img, q, c, cv::MARKER_CROSS, 11, 2, cv::LINE_AA);
+      break;
+    default:
+      cv::drawMarker(img, q, c, cv::MARKER_TILTED_CROSS, 10, 2, cv::LINE_AA);
+      break;
+  }
+}
+
 std::string tick_label(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
@@ -76,19 +144,23 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p) {
   for (size_t k = 0; k < p.series.size(); ++k) {
     const auto& s = p.series[k];
     const cv::Scalar c = kColours[k % std::size(kColours)];
+    const SeriesStyle st = style_of(k);
     bool have = false;
     cv::Point prev;
+    double phase = 0;
     for (size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
         have = false;
         continue;
       }
       const cv::Point q = px(s.x[i], s.y[i]);
-      if (have) cv::line(img, prev, q, c, 2, cv::LINE_AA);
-      cv::circle(img, q, 3, c, -1, cv::LINE_AA);
+      if (have) dashed_line(img, prev, q, c, st, &phase);
       prev = q;
       have = true;
     }
+    for (size_t i = 0; i < s.x.size(); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+        draw_marker(img, px(s.x[i], s.y[i]), c, st.marker);
   }
 }
 
@@ -110,8 +182,11 @@ void write_line_plot(const std::string& path, const std::vector<PlotPanel>& pane
       const int col = static_cast<int>(k % 4), row = static_cast<int>(k / 4);
       const cv::Point at(70 + col * (img.cols - 80) / 4, h + 10 + row * legend);
       const cv::Scalar c = kColours[k % std::size(kColours)];
-      cv::line(img, at, at + cv::Point(22, 0), c, 2, cv::LINE_AA);
-      cv::putText(img, series[k].name, at + cv::Point(28, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+      const SeriesStyle st = style_of(k);
+      double phase = 0;
+      dashed_line(img, at, at + cv::Point(30, 0), c, st, &phase);
+      draw_marker(img, at + cv::Point(15, 0), c, st.marker);
+      cv::putText(img, series[k].name, at + cv::Point(36, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
                   cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
     }
   }

@@ -81,6 +81,13 @@ std::string fmt(double v, int precision = 2) {
   return os.str();
 }
 
+// A right-aligned table cell `width` wide with at least two spaces before it, however long the
+// text: columns never run together.
+std::string col(const std::string& text, int width) {
+  const int pad = std::max(2, width - static_cast<int>(text.size()));
+  return std::string(static_cast<size_t>(pad), ' ') + text;
+}
+
 std::string fmt_stage(const StageTime& s) { return fmt(s.median_ms) + " (" + fmt(s.p90_ms) + ")"; }
 
 nlohmann::json stage_json(const StageTime& s) {
@@ -322,20 +329,17 @@ std::string format_table(const PerceiveBenchReport& r) {
      << " thread(s); medians (p90) in ms\n\n";
   os << "render (not part of perception): " << fmt_stage(r.render) << "\n\n";
   os << "segmentation back-ends (PersonPerception, every frame)\n";
-  os << std::left << std::setw(8) << "backend" << std::right << std::setw(18) << "segment"
-     << std::setw(10) << "vs truth" << std::setw(16) << "localize" << std::setw(16) << "remove"
-     << std::setw(16) << "track" << std::setw(8) << "people"
-     << "\n";
+  os << std::left << std::setw(8) << "backend" << col("segment", 20) << col("vs truth", 10)
+     << col("localize", 18) << col("remove", 18) << col("track", 18) << col("people", 8) << "\n";
   for (const SegmenterRow& s : r.segmenters) {
     if (!s.available) {
       os << std::left << std::setw(8) << s.backend << "skipped: " << s.skipped_reason << "\n";
       continue;
     }
-    os << std::left << std::setw(8) << s.backend << std::right << std::setw(18)
-       << fmt_stage(s.segment) << std::setw(10)
-       << (s.segment_vs_truth > 0 ? fmt(s.segment_vs_truth, 1) + "x" : "-") << std::setw(16)
-       << fmt_stage(s.localize) << std::setw(16) << fmt_stage(s.remove) << std::setw(16)
-       << fmt_stage(s.track) << std::setw(8) << fmt(s.people_per_frame, 0) << "\n";
+    os << std::left << std::setw(8) << s.backend << col(fmt_stage(s.segment), 20)
+       << col(s.segment_vs_truth > 0 ? fmt(s.segment_vs_truth, 1) + "x" : "-", 10)
+       << col(fmt_stage(s.localize), 18) << col(fmt_stage(s.remove), 18)
+       << col(fmt_stage(s.track), 18) << col(fmt(s.people_per_frame, 0), 8) << "\n";
     if (s.dnn_detector)
       os << "  dnn split: detector " << fmt_stage(*s.dnn_detector) << ", selfie "
          << fmt_stage(*s.dnn_selfie) << ", masks " << fmt_stage(*s.dnn_mask) << "\n";
@@ -352,21 +356,20 @@ std::string format_table(const PerceiveBenchReport& r) {
   if (!r.cycle_backend_note.empty()) os << " (" << r.cycle_backend_note << ")";
   os << "; MOTA/MOTP of the tracks over " << (r.mota_seconds > 0 ? fmt(r.mota_seconds, 1) : "all")
      << " s of each sequence\n";
-  os << std::right << std::setw(3) << "N" << std::setw(9) << "mean" << std::setw(17) << "frame"
-     << std::setw(8) << "Hz" << std::setw(17) << "segment" << std::setw(16) << "map" << std::setw(8)
-     << "MOTA" << std::setw(9) << "MOTP m";
+  os << std::right << std::setw(3) << "N" << col("mean", 9) << col("frame", 19) << col("Hz", 8)
+     << col("segment", 19) << col("map", 18) << col("MOTA", 8) << col("MOTP m", 9);
   if (!r.cycle.empty())
     for (const auto& [name, v] : r.cycle.front().mota_by_sequence)
-      os << std::setw(20) << ("MOTA " + name);
+      os << col("MOTA " + name, static_cast<int>(name.size()) + 9);
   os << "\n";
   const double hz1 = r.cycle.empty() ? 0.0 : r.cycle.front().hz;
   const double mota1 = r.cycle.empty() ? 0.0 : r.cycle.front().mota;
   for (const CycleRow& c : r.cycle) {
-    os << std::setw(3) << c.detect_every << std::setw(9) << fmt(c.mean_ms) << std::setw(17)
-       << fmt_stage(c.frame) << std::setw(8) << fmt(c.hz, 1) << std::setw(17)
-       << fmt_stage(c.segment) << std::setw(16) << fmt_stage(c.map) << std::setw(8)
-       << fmt(c.mota, 3) << std::setw(9) << fmt(c.motp_m, 3);
-    for (const auto& [name, v] : c.mota_by_sequence) os << std::setw(20) << fmt(v.first, 3);
+    os << std::setw(3) << c.detect_every << col(fmt(c.mean_ms), 9) << col(fmt_stage(c.frame), 19)
+       << col(fmt(c.hz, 1), 8) << col(fmt_stage(c.segment), 19) << col(fmt_stage(c.map), 18)
+       << col(fmt(c.mota, 3), 8) << col(fmt(c.motp_m, 3), 9);
+    for (const auto& [name, v] : c.mota_by_sequence)
+      os << col(fmt(v.first, 3), static_cast<int>(name.size()) + 9);
     os << "   (Hz x" << fmt(c.hz / hz1, 2) << ", MOTA " << std::showpos << fmt(c.mota - mota1, 3)
        << std::noshowpos << " vs N = " << r.cycle.front().detect_every << ")\n";
   }

@@ -52,5 +52,8 @@ assert 0<j[\"valid_depth_pixels\"]<=640*480 and len(j[\"people\"])==2, j
 assert any(p[\"pixels\"]>0 for p in j[\"people\"]) and j[\"scenario\"]==\"side_by_side\", j"' \
   "perceive frame --json: size, depth returns, two people, at least one in view"
 check '[ -s "$dir/f.png" ]' "perceive frame --json still writes the PNG"
+check '$py -c "
+import struct; w,h=struct.unpack(\">II\", open(\"$dir/f.png\",\"rb\").read()[16:24])
+assert w==1280 and h>480, (w,h)"' "perceive frame PNG: RGB | depth with the depth colour scale below"
 
 exit $fail

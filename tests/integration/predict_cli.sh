@@ -15,7 +15,9 @@ source "$(dirname "$0")/lib.bash"
 check '[ -s "$dir/w.csv" ] && [ -s "$dir/w.goals.txt" ] && [ -s "$dir/w.map.yaml" ] && [ -s "$dir/w.png" ]' \
   "generate writes CSV, goals, map and picture"
 "$rhap" goals discover --dataset "$dir/w.csv" --true-goals "$dir/w.goals.txt" --json \
-  --png "$dir/g.png" >"$dir/g.json" 2>/dev/null
+  --png "$dir/g.png" >"$dir/g.json" 2>"$dir/g.err"
+check 'grep -q "drawing the map .*w.map.yaml under the visits" "$dir/g.err" && [ -s "$dir/g.png" ]' \
+  "goals discover --png draws the map written beside the tracks under the visits"
 # Recall depends on the recording (a goal whose pauses straddle a cell border can fall under
 # half the peak; the unit test WalkerDataset.GoalDiscovery… measures it over six recordings):
 # here every discovered goal must be a true one, and the JSON must say how far each true goal is.

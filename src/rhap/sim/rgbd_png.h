@@ -13,7 +13,8 @@ void write_rgb_png(const std::string& path, const perception::RgbImage& rgb);
 // Depth colour-mapped (turbo, near = blue … far = red) over [min_m, max_m]; no return = black.
 void write_depth_png(const std::string& path, const perception::DepthImage& depth_m,
                      double min_m = 0.5, double max_m = 8.0);
-// RGB | depth side by side; with `labels`, person pixels of the RGB half are tinted by instance.
+// RGB | depth side by side, a depth colour scale in metres below; with `labels`, person pixels of
+// the RGB half are tinted by instance.
 void write_rgbd_png(const std::string& path, const perception::RgbdFrame& frame, double min_m = 0.5,
                     double max_m = 8.0, bool labels = false);
 
