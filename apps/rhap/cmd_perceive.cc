@@ -122,11 +122,11 @@ int run_eval(const PerceiveOptions& o) {
     check(o.duration_s >= 0, "--duration", "must be ≥ 0 (0 = the whole sequence)");
     const double seq_s = o.duration_s > 0 ? o.duration_s : 20.0;
     const int frames = static_cast<int>(std::floor(seq_s * 15.0)) + 1;  // 15 Hz sequences
-    const double cost = static_cast<double>(names.size()) * frames *
-                        seconds_per_frame(backend, o.detect_every);
+    const double cost =
+        static_cast<double>(names.size()) * frames * seconds_per_frame(backend, o.detect_every);
     std::cerr << "rhap perceive eval: " << names.size() << " sequence(s) x " << frames
-              << " frames, back-end " << backend << ", " << o.camera << " camera: "
-              << about(cost) << " here";
+              << " frames, back-end " << backend << ", " << o.camera << " camera: " << about(cost)
+              << " here";
     if (o.duration_s > 0 && o.duration_s < 20) std::cerr << "; --duration 20 for whole sequences";
     if (backend == "truth") std::cerr << "; --backend dnn for the detector (~0.35 s a frame)";
     if (cost > 90) std::cerr << "; the defaults (truth, --duration 8) take about 25 s";
@@ -267,9 +267,9 @@ int run_predict(const PerceiveOptions& o) {
   if (o.predict_camera != "static") cameras.push_back(sim::SequenceCamera::kRobot);
   {
     const int frames = static_cast<int>(std::floor(60.0 * o.minutes * 10.0)) + 1;  // 10 Hz
-    const double cost = static_cast<double>(cameras.size()) * frames *
-                            seconds_per_frame(backend, o.detect_every) +
-                        5.0;  // the predictors' evaluation
+    const double cost =
+        static_cast<double>(cameras.size()) * frames * seconds_per_frame(backend, o.detect_every) +
+        5.0;  // the predictors' evaluation
     std::cerr << "rhap perceive predict: " << o.predict_camera << " camera"
               << (cameras.size() > 1 ? "s" : "") << ", " << o.minutes << " min (" << frames
               << " frames" << (cameras.size() > 1 ? " each" : "") << "), back-end " << backend
@@ -421,8 +421,9 @@ Command add_perceive(CLI::App& root) {
   predict->add_option("--minutes", o->minutes, "simulated minutes per camera")
       ->capture_default_str();
   predict->add_option("--walkers", o->walkers, "people in the arena")->capture_default_str();
-  predict->add_option("--backend", o->backend,
-                      "truth (rendered labels), dnn (CenterNet + selfie, needs the models) or hog")
+  predict
+      ->add_option("--backend", o->backend,
+                   "truth (rendered labels), dnn (CenterNet + selfie, needs the models) or hog")
       ->capture_default_str();
   predict->add_option("--detect-every", o->detect_every, "segment every N-th frame");
   predict->add_option("--seed", o->seed, "walkers and render noise");

@@ -50,14 +50,13 @@ std::string header_from(const std::string& path) {
   return out;
 }
 
-const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
-                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {34, 189, 188},
-                               {207, 190, 23}};
+const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255},  {44, 160, 44},
+                               {40, 39, 214},   {189, 103, 148}, {75, 86, 140},
+                               {194, 119, 227}, {34, 189, 188},  {207, 190, 23}};
 
 // Side (x–z) and top (x–y) views of the links at q0 in the robot's frame: the collision
 // geometry's outlines in grey, the spheres as translucent discs in one colour per link.
-void write_picture(const std::string& path, const std::string& title,
-                   const robot::UrdfRobot& robot,
+void write_picture(const std::string& path, const std::string& title, const robot::UrdfRobot& robot,
                    const std::vector<robot::LinkGeometry>& geometry,
                    const std::vector<robot::LinkSpheres>& fits) {
   VecX q0 = VecX::Zero(robot.dof());
@@ -121,8 +120,8 @@ void write_picture(const std::string& path, const std::string& title,
     }
     for (const auto& [a, b] : segments) cv::line(img, px(a), px(b), ink, 1, cv::LINE_AA);
     const std::string name = view == 0 ? "side view (x right, z up)" : "top view (x right, y up)";
-    cv::putText(img, name, cv::Point(x0 + margin, top - 10), cv::FONT_HERSHEY_SIMPLEX, 0.5, ink,
-                1, cv::LINE_AA);
+    cv::putText(img, name, cv::Point(x0 + margin, top - 10), cv::FONT_HERSHEY_SIMPLEX, 0.5, ink, 1,
+                cv::LINE_AA);
     // A 0.1 m scale bar.
     const cv::Point s0(x0 + margin, top + panel - 15);
     cv::line(img, s0, s0 + cv::Point(static_cast<int>(0.1 * scale), 0), ink, 2);
@@ -136,8 +135,8 @@ void write_picture(const std::string& path, const std::string& title,
                        top + panel + 12 + static_cast<int>(k / 3) * 22);
     cv::circle(img, at, 6, kColours[k % std::size(kColours)], -1, cv::LINE_AA);
     char label[160];
-    std::snprintf(label, sizeof label, "%s: %zu spheres, %.1f %% covered",
-                  geometry[k].link.c_str(), fits[k].spheres.size(), 100.0 * fits[k].coverage);
+    std::snprintf(label, sizeof label, "%s: %zu spheres, %.1f %% covered", geometry[k].link.c_str(),
+                  fits[k].spheres.size(), 100.0 * fits[k].coverage);
     cv::putText(img, label, at + cv::Point(12, 5), cv::FONT_HERSHEY_SIMPLEX, 0.42, ink, 1,
                 cv::LINE_AA);
   }
@@ -175,8 +174,9 @@ int run_spherize(const SpherizeOptions& o) {
     if (!out) throw Error(o.out + ": cannot write the sphere file");
   }
   if (!o.png.empty()) {
-    write_picture(o.png, "collision spheres of " + o.urdf + " (tolerance " +
-                             format_number(o.params.tolerance_m) + " m)",
+    write_picture(o.png,
+                  "collision spheres of " + o.urdf + " (tolerance " +
+                      format_number(o.params.tolerance_m) + " m)",
                   robot, geometry, fits);
   }
   int total = 0;

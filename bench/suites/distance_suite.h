@@ -11,11 +11,11 @@
 namespace rhap::bench {
 
 struct DistanceBenchOptions {
-  bool quick = false;      // small sizes only (seconds instead of minutes)
-  int threads = 0;         // threads for the parallel runs; 0 = all available
-  double budget_ms = 0;    // time budget per measured case (at least 3 repetitions);
-                           // 0 = kDefaultBudgetMs, or kQuickBudgetMs with quick
-  std::string only;        // run one group only: "edt3d", "edt2d" or "composite" ("" = all)
+  bool quick = false;    // small sizes only (seconds instead of minutes)
+  int threads = 0;       // threads for the parallel runs; 0 = all available
+  double budget_ms = 0;  // time budget per measured case (at least 3 repetitions);
+                         // 0 = kDefaultBudgetMs, or kQuickBudgetMs with quick
+  std::string only;      // run one group only: "edt3d", "edt2d" or "composite" ("" = all)
   std::function<void(const std::string&)> progress;  // called before each case (stderr)
 };
 

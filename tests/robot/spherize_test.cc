@@ -83,7 +83,8 @@ TEST(Spherize, CylinderAndSpherePrimitives) {
       R"(<origin xyz="0 0 0.15" rpy="1.57 0 0"/><geometry><cylinder radius="0.06" length="0.3"/></geometry>)");
   const LinkSpheres c = Spherizer().fit(cyl);
   EXPECT_GE(c.coverage, 0.95);
-  EXPECT_NEAR(c.volume_m3, std::numbers::pi * 0.06 * 0.06 * 0.3, 0.03 * std::numbers::pi * 0.06 * 0.06 * 0.3);
+  EXPECT_NEAR(c.volume_m3, std::numbers::pi * 0.06 * 0.06 * 0.3,
+              0.03 * std::numbers::pi * 0.06 * 0.06 * 0.3);
   expect_within_tolerance(c, cyl, 0.02);
   // A sphere primitive is one sphere, τ larger, at its centre.
   const LinkGeometry sph =
@@ -120,8 +121,8 @@ TEST(Spherize, StlCubeEqualsTheBoxResult) {
   const LinkGeometry box =
       only_link(origin + R"(<geometry><box size="0.25 0.25 0.25"/></geometry>)");
   for (const char* file : {"cube.stl", "cube_ascii.stl"}) {
-    const LinkGeometry mesh = only_link(
-        origin + "<geometry><mesh filename=\"" + file + "\"/></geometry>", dir.string());
+    const LinkGeometry mesh =
+        only_link(origin + "<geometry><mesh filename=\"" + file + "\"/></geometry>", dir.string());
     ASSERT_EQ(mesh.shapes.at(0).kind, CollisionShape::Kind::kMesh);
     const LinkSpheres a = Spherizer().fit(box), b = Spherizer().fit(mesh);
     ASSERT_EQ(a.spheres.size(), b.spheres.size()) << file;
@@ -148,8 +149,9 @@ TEST(Spherize, BadInputIsRefusedWithClearMessages) {
   expect_error([] { only_link(R"(<geometry><mesh filename="/nonexistent/b.stl"/></geometry>)"); },
                {"link 'body'", "/nonexistent/b.stl", "cannot open STL file"});
   expect_error([] { parse_stl("not a mesh at all", "x.stl"); }, {"x.stl", "not an STL file"});
-  expect_error([] { parse_stl("solid a\n facet normal 0 0 1\n outer loop\n vertex 0 0\n", "y.stl"); },
-               {"y.stl", "three numbers"});
+  expect_error(
+      [] { parse_stl("solid a\n facet normal 0 0 1\n outer loop\n vertex 0 0\n", "y.stl"); },
+      {"y.stl", "three numbers"});
   // Tolerance and the other parameters.
   SpherizeParams p;
   p.tolerance_m = -0.01;
@@ -158,8 +160,11 @@ TEST(Spherize, BadInputIsRefusedWithClearMessages) {
   p.target_coverage = 1.5;
   expect_error([&] { Spherizer{p}; }, {"target_coverage", "(0, 1]"});
   // An empty link.
-  expect_error([] { Spherizer().fit(LinkGeometry{"nothing", {}}); },
-               {"link 'nothing'", "no collision geometry"});
+  expect_error(
+      [] {
+        Spherizer().fit(LinkGeometry{"nothing", {}});
+      },
+      {"link 'nothing'", "no collision geometry"});
 }
 
 TEST(Spherize, OutputReadsBackAsTheRobotsSpheres) {
@@ -181,11 +186,11 @@ TEST(Spherize, OutputReadsBackAsTheRobotsSpheres) {
 
 TEST(CuroboSpheres, ReadBesideRhapsOwnFormat) {
   const std::string urdf = testing::kTreeUrdf;
-  const UrdfRobot rhap_format = UrdfRobot::parse(
-      urdf,
-      "spheres:\n  - {link: a, centre: [0.1, 0, 0], radius: 0.05}\n"
-      "  - {link: a, centre: [0, 0.2, 0], radius: 0.04}\n"
-      "  - {link: c, centre: [0, 0, 0.3], radius: 0.03}\n");
+  const UrdfRobot rhap_format =
+      UrdfRobot::parse(urdf,
+                       "spheres:\n  - {link: a, centre: [0.1, 0, 0], radius: 0.05}\n"
+                       "  - {link: a, centre: [0, 0.2, 0], radius: 0.04}\n"
+                       "  - {link: c, centre: [0, 0, 0.3], radius: 0.03}\n");
   const UrdfRobot curobo = UrdfRobot::parse(urdf,
                                             "collision_spheres:\n"
                                             "  a:\n"

@@ -154,8 +154,7 @@ void CollisionShape::bounds(Vec3* lo, Vec3* hi) const {
     }
     return;
   }
-  const Vec3 h = kind == Kind::kBox ? Vec3(0.5 * size_m)
-                                    : Vec3(radius_m, radius_m, 0.5 * length_m);
+  const Vec3 h = kind == Kind::kBox ? Vec3(0.5 * size_m) : Vec3(radius_m, radius_m, 0.5 * length_m);
   for (int i = 0; i < 8; ++i) {
     add(Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
   }
@@ -252,8 +251,7 @@ std::vector<LinkGeometry> parse_collision_geometry(const std::string& urdf_xml,
           const auto& b = static_cast<const urdf::Box&>(geom);
           s.kind = CollisionShape::Kind::kBox;
           s.size_m = Vec3(b.dim.x, b.dim.y, b.dim.z);
-          check(s.size_m.allFinite() && s.size_m.minCoeff() > 0, cw,
-                "box size must be positive");
+          check(s.size_m.allFinite() && s.size_m.minCoeff() > 0, cw, "box size must be positive");
           break;
         }
         case urdf::Geometry::CYLINDER: {
@@ -287,7 +285,8 @@ std::vector<LinkGeometry> parse_collision_geometry(const std::string& urdf_xml,
                 "mesh '" + m.filename + "': unsupported mesh format '" + ext +
                     "' (only .stl is read; convert it, or use box/cylinder/sphere)");
           std::filesystem::path path(file);
-          if (path.is_relative() && !mesh_dir.empty()) path = std::filesystem::path(mesh_dir) / path;
+          if (path.is_relative() && !mesh_dir.empty())
+            path = std::filesystem::path(mesh_dir) / path;
           s.source = path.string();
           try {
             s.triangles = read_stl(s.source);

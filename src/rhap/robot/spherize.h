@@ -24,10 +24,10 @@ namespace rhap::robot {
 struct CollisionShape {
   enum class Kind { kBox, kCylinder, kSphere, kMesh };
   Kind kind = Kind::kBox;
-  Pose3 pose = Pose3::Identity();  // the shape frame in the link frame (<collision><origin>)
-  Vec3 size_m = Vec3::Zero();      // box: edge lengths along the shape's x, y, z
-  double radius_m = 0.0;           // cylinder, sphere
-  double length_m = 0.0;           // cylinder, along the shape's z, centred on its origin
+  Pose3 pose = Pose3::Identity();   // the shape frame in the link frame (<collision><origin>)
+  Vec3 size_m = Vec3::Zero();       // box: edge lengths along the shape's x, y, z
+  double radius_m = 0.0;            // cylinder, sphere
+  double length_m = 0.0;            // cylinder, along the shape's z, centred on its origin
   std::vector<Triangle> triangles;  // mesh, in the shape frame (scale applied); closed surface
   std::string source;               // mesh: the file it came from
 
@@ -59,13 +59,13 @@ std::vector<LinkGeometry> parse_collision_geometry(const std::string& urdf_xml,
                                                    const std::string& mesh_dir);
 
 struct SpherizeParams {
-  double tolerance_m = 0.02;     // τ: no sphere reaches further than this outside the geometry
-  double target_coverage = 0.98; // stop once this fraction of the interior samples is covered
-  int max_spheres_per_link = 64; // ... or once this many spheres are taken
-  int fit_samples = 8000;        // grid points over each link's bounding box for the fit
-  int coverage_samples = 100000; // Monte-Carlo points over the bounding box for the coverage
+  double tolerance_m = 0.02;         // τ: no sphere reaches further than this outside the geometry
+  double target_coverage = 0.98;     // stop once this fraction of the interior samples is covered
+  int max_spheres_per_link = 64;     // ... or once this many spheres are taken
+  int fit_samples = 8000;            // grid points over each link's bounding box for the fit
+  int coverage_samples = 100000;     // Monte-Carlo points over the bounding box for the coverage
   int protrusion_directions = 1000;  // surface points per sphere for the measured protrusion
-  uint64_t seed = 1;             // of the Monte-Carlo coverage estimate
+  uint64_t seed = 1;                 // of the Monte-Carlo coverage estimate
   // Throws rhap::Error naming `where` and the parameter.
   void validate(const std::string& where = "spherize") const;
 };

@@ -63,8 +63,8 @@ std::vector<Triangle> parse_ascii(const std::string& bytes, const std::string& w
                 " does not have exactly three vertices");
     }
   }
-  check(vertices.size() % 3 == 0 && vertices.size() == 3 * static_cast<size_t>(line_facets),
-        where, "ASCII STL: truncated (a facet without 'endfacet')");
+  check(vertices.size() % 3 == 0 && vertices.size() == 3 * static_cast<size_t>(line_facets), where,
+        "ASCII STL: truncated (a facet without 'endfacet')");
   std::vector<Triangle> out(vertices.size() / 3);
   for (size_t t = 0; t < out.size(); ++t) {
     out[t] = {vertices[3 * t], vertices[3 * t + 1], vertices[3 * t + 2]};

@@ -459,7 +459,7 @@ UrdfRobot UrdfRobot::parse(const std::string& urdf_xml, const std::string& spher
   robot.link_names_ = std::move(tree.link_names);
 
   robot.spheres_ = curobo ? parse_curobo_spheres(doc, robot, urdf_where, yaml_where)
-                         : parse_spheres(doc, robot, urdf_where, yaml_where);
+                          : parse_spheres(doc, robot, urdf_where, yaml_where);
   if (robot.workspace_dim_ == 2) check_planar_spheres(robot, yaml_where);
   return robot;
 }
