@@ -14,6 +14,7 @@
 #include "rhap/io/crc32.h"
 #include "support/error_text.h"
 #include "support/mcap_reader.h"
+#include "support/temp_dir.h"
 
 namespace rhap::io {
 namespace {
@@ -23,20 +24,9 @@ using test::McapContents;
 using test::McapMessage;
 using test::read_mcap;
 
-class McapWriterTest : public ::testing::Test {
+class McapWriterTest : public test::TempDirTest {
  public:
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rhap_mcap_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST(Crc32, KnownVectors) {

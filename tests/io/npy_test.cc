@@ -18,6 +18,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/core/memory_limit.h"
+#include "support/temp_dir.h"
 
 namespace rhap::io {
 namespace {
@@ -25,21 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh directory per test, removed afterwards.
-class NpyTest : public ::testing::Test {
+class NpyTest : public test::TempDirTest {
  public:
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rhap_npy_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path dir_;
 };
 
 // Bytes of a .npy file with the given version and header dict, padded to 64 bytes, then `body`.

@@ -8,24 +8,15 @@
 
 #include "rhap/core/error.h"
 #include "rhap/io/ros_map.h"
+#include "support/temp_dir.h"
 
 namespace rhap::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class PredictionMapTest : public ::testing::Test {
+class PredictionMapTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rhap_pmap_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // A 40×30 image with an obstacle block at rows 10–12, columns 20–22 (value `v`).
   std::string image(uint16_t v = 255) const {
     GrayImage img;
@@ -44,7 +35,6 @@ class PredictionMapTest : public ::testing::Test {
     std::ofstream(p) << "0 0.1 0\n0.1 0 0\n0 0 1\n";
     return p;
   }
-  fs::path dir_;
 };
 
 TEST_F(PredictionMapTest, ImageAndHomographyGiveAWorldFrameField) {

@@ -17,24 +17,15 @@
 
 #include "rhap/core/error.h"
 #include "rhap/grid/occupancy.h"
+#include "support/temp_dir.h"
 
 namespace rhap::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class RosMapTest : public ::testing::Test {
+class RosMapTest : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rhap_rosmap_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // Writes map.yaml with `image` and `extra` lines after the three required keys.
   std::string yaml(const std::string& image, const std::string& extra = "",
                    const std::string& origin = "[0.0, 0.0, 0.0]", const std::string& res = "0.1") {
@@ -47,8 +38,6 @@ class RosMapTest : public ::testing::Test {
     std::ofstream out(p, std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
-
-  fs::path dir_;
 };
 
 void expect_error(const std::function<void()>& fn, std::initializer_list<std::string> parts) {

@@ -15,6 +15,7 @@
 #include "rhap/io/scenario.h"
 #include "support/error_text.h"
 #include "support/mcap_reader.h"
+#include "support/temp_dir.h"
 
 namespace rhap::sim {
 namespace {
@@ -22,10 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-class EpisodeMcapTest : public ::testing::Test {
+class EpisodeMcapTest : public test::TempDirTest {
  public:
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // One recorded run (cached: the episode takes a few seconds).
   static const EpisodeResult& run() {
     static const EpisodeResult r = [] {
@@ -42,15 +41,6 @@ class EpisodeMcapTest : public ::testing::Test {
   }
 
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rhap_sim_mcap_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 // topic → (schema name, messages).

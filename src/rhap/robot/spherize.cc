@@ -11,6 +11,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/core/rng.h"
+#include "rhap/robot/urdf_pose.h"
 #include "rhap/robot/urdf_robot.h"
 
 namespace rhap::robot {
@@ -24,13 +25,7 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-Pose3 to_pose(const urdf::Pose& pose) {
-  Pose3 T = Pose3::Identity();
-  const urdf::Rotation& r = pose.rotation;
-  T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-  T.translation() = Vec3(pose.position.x, pose.position.y, pose.position.z);
-  return T;
-}
+using detail::to_pose;
 
 // Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection §5.1.5).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {

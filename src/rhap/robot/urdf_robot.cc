@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "rhap/core/error.h"
+#include "rhap/robot/urdf_pose.h"
 
 namespace rhap::robot {
 namespace {
@@ -83,13 +84,7 @@ const YAML::Node required(const YAML::Node& node, const std::string& key,
   return child;
 }
 
-Pose3 to_pose(const urdf::Pose& pose) {
-  Pose3 T = Pose3::Identity();
-  const urdf::Rotation& r = pose.rotation;
-  T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-  T.translation() = Vec3(pose.position.x, pose.position.y, pose.position.z);
-  return T;
-}
+using detail::to_pose;
 
 // ---- URDF: the kinematic tree ----
 
