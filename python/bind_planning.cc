@@ -81,9 +81,8 @@ py::dict result_dict(const planning::PlanResult& res, const robot::RobotModel& r
   return d;
 }
 
-}  // namespace
-
-void init_planning(py::module_& m) {
+// rhap.robot_names and rhap.Robot: joints, limits, spheres and their Jacobians.
+void bind_robot(py::module_& m) {
   m.def("robot_names", &robot::robot_names, "the built-in robots rhap.plan knows by name");
   py::class_<robot::RobotModel, std::shared_ptr<robot::RobotModel>>(
       m, "Robot", "A robot model: joints, limits and body spheres (robot/robot_model.h)")
@@ -129,6 +128,10 @@ void init_planning(py::module_& m) {
           py::arg("q"), py::arg("jacobians") = false,
           "Sphere centres in the map frame at q, (S, 3); with jacobians=True also ∂p/∂q, "
           "(S, 3, dof)");
+}
+
+// rhap.plan: one GPMP2 solve on a scene, occupancy or field, checked densely.
+void bind_plan(py::module_& m) {
   m.def(
       "plan",
       [](const py::object& scene, const py::object& occupancy, const py::object& field,
@@ -220,6 +223,13 @@ void init_planning(py::module_& m) {
       "Returns a "
       "dict: status, message, collision_free, times, q, v (support states), dense_times, "
       "dense_q, check, solver, timings_ms.");
+}
+
+}  // namespace
+
+void init_planning(py::module_& m) {
+  bind_robot(m);
+  bind_plan(m);
 }
 
 }  // namespace rhap::python

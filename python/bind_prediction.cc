@@ -86,9 +86,8 @@ DatasetInput read_dataset(const std::string& dataset, const std::string& config,
   return in;
 }
 
-}  // namespace
-
-void init_prediction(py::module_& m) {
+// rhap.predictor_names, rhap.predict and rhap.resample_track.
+void bind_predictors(py::module_& m) {
   m.def("predictor_names", &prediction::predictor_names,
         "every method rhap.predict and rhap.evaluate accept");
 
@@ -177,7 +176,10 @@ void init_prediction(py::module_& m) {
       },
       py::arg("times"), py::arg("positions"), py::arg("t_end_s"), py::arg("dt_s"), py::arg("count"),
       "count positions dt_s apart ending at t_end_s, interpolated from timestamped samples");
+}
 
+// rhap.problems and rhap.evaluate: the ATLAS protocol on a dataset.
+void bind_evaluation(py::module_& m) {
   m.def(
       "problems",
       [](const std::string& dataset, const std::string& config,
@@ -272,6 +274,13 @@ void init_prediction(py::module_& m) {
       ".csv; config: an ATLAS dataset_config_*.yaml (protocol, frame period, horizon). Returns "
       "a dict: methods {name: [per-horizon means]}, table (the full JSON table, as `rhap "
       "predict eval --json`), text (the printed table).");
+}
+
+}  // namespace
+
+void init_prediction(py::module_& m) {
+  bind_predictors(m);
+  bind_evaluation(m);
 }
 
 }  // namespace rhap::python

@@ -174,6 +174,62 @@ void check_chunk_index(std::string_view content, const std::map<uint64_t, const 
   EXPECT_TRUE(c.done());
 }
 
+// One chunk: the CRC of its decompressed records, each schema before its channels and each
+// channel before its messages, and its message time range.
+void read_chunk(std::string_view content, McapContents* rb, std::map<uint16_t, McapSchema>* schemas,
+                std::map<uint16_t, McapChannel>* channels) {
+  Cursor c{content};
+  const uint64_t start = c.u64(), end = c.u64(), size = c.u64();
+  const uint32_t crc = c.u32();
+  const std::string compression = c.str();
+  const std::string inner = decompress(compression, c.bytes(c.u64()), size);
+  EXPECT_TRUE(c.done());
+  EXPECT_EQ(crc, io::crc32(inner)) << "chunk CRC of the uncompressed records";
+  uint64_t lo = UINT64_MAX, hi = 0;
+  for (const Record& ir : records(inner, 0, inner.size())) {
+    uint16_t id = 0;
+    if (ir.opcode == 0x03) {
+      const McapSchema schema = parse_schema(ir.content, &id);
+      (*schemas)[id] = schema;
+    } else if (ir.opcode == 0x04) {
+      McapChannel ch = parse_channel(ir.content, &id);
+      EXPECT_TRUE(ch.schema_id == 0 || schemas->count(ch.schema_id))
+          << "channel " << ch.topic << " before its schema";
+      (*channels)[id] = ch;
+    } else if (ir.opcode == 0x05) {
+      rb->messages.push_back(parse_message(ir.content));
+      EXPECT_TRUE(channels->count(rb->messages.back().channel)) << "message before channel";
+      lo = std::min(lo, rb->messages.back().log_time);
+      hi = std::max(hi, rb->messages.back().log_time);
+    } else {
+      ADD_FAILURE() << "opcode " << int(ir.opcode) << " inside a chunk";
+    }
+  }
+  if (lo != UINT64_MAX) {
+    EXPECT_EQ(start, lo) << "chunk message_start_time";
+    EXPECT_EQ(end, hi) << "chunk message_end_time";
+  }
+}
+
+// The Statistics record, against the schemas and channels the chunks held.
+void read_statistics(std::string_view content, size_t schemas, size_t channels, McapContents* rb) {
+  Cursor c{content};
+  rb->stats_messages = c.u64();
+  EXPECT_EQ(c.u16(), schemas);
+  EXPECT_EQ(c.u32(), channels);
+  EXPECT_EQ(c.u32(), 0u);  // attachments
+  EXPECT_EQ(c.u32(), 0u);  // metadata
+  rb->stats_chunks = c.u32();
+  c.u64();
+  c.u64();
+  const uint32_t n = c.u32();
+  for (uint32_t i = 0; i < n; i += 10) {
+    const uint16_t ch = c.u16();
+    rb->stats_per_channel[ch] = c.u64();
+  }
+  EXPECT_TRUE(c.done());
+}
+
 }  // namespace
 
 McapContents read_mcap(const std::string& path) {
@@ -215,37 +271,7 @@ McapContents read_mcap(const std::string& path) {
     if (r.opcode == 0x07) ++rb.message_indexes;
     if (r.opcode != 0x06) continue;
     ++rb.chunks;
-    Cursor c{r.content};
-    const uint64_t start = c.u64(), end = c.u64(), size = c.u64();
-    const uint32_t crc = c.u32();
-    const std::string compression = c.str();
-    const std::string inner = decompress(compression, c.bytes(c.u64()), size);
-    EXPECT_TRUE(c.done());
-    EXPECT_EQ(crc, io::crc32(inner)) << "chunk CRC of the uncompressed records";
-    uint64_t lo = UINT64_MAX, hi = 0;
-    for (const Record& ir : records(inner, 0, inner.size())) {
-      uint16_t id = 0;
-      if (ir.opcode == 0x03) {
-        const McapSchema schema = parse_schema(ir.content, &id);
-        chunk_schemas[id] = schema;
-      } else if (ir.opcode == 0x04) {
-        McapChannel ch = parse_channel(ir.content, &id);
-        EXPECT_TRUE(ch.schema_id == 0 || chunk_schemas.count(ch.schema_id))
-            << "channel " << ch.topic << " before its schema";
-        chunk_channels[id] = ch;
-      } else if (ir.opcode == 0x05) {
-        rb.messages.push_back(parse_message(ir.content));
-        EXPECT_TRUE(chunk_channels.count(rb.messages.back().channel)) << "message before channel";
-        lo = std::min(lo, rb.messages.back().log_time);
-        hi = std::max(hi, rb.messages.back().log_time);
-      } else {
-        ADD_FAILURE() << "opcode " << int(ir.opcode) << " inside a chunk";
-      }
-    }
-    if (lo != UINT64_MAX) {
-      EXPECT_EQ(start, lo) << "chunk message_start_time";
-      EXPECT_EQ(end, hi) << "chunk message_end_time";
-    }
+    read_chunk(r.content, &rb, &chunk_schemas, &chunk_channels);
   }
 
   // The summary: grouped records, each group pointed at by a SummaryOffset.
@@ -272,21 +298,7 @@ McapContents read_mcap(const std::string& path) {
       const McapChannel ch = parse_channel(r.content, &id);
       rb.channels[id] = ch;
     } else if (r.opcode == 0x0B) {
-      Cursor c{r.content};
-      rb.stats_messages = c.u64();
-      EXPECT_EQ(c.u16(), chunk_schemas.size());
-      EXPECT_EQ(c.u32(), chunk_channels.size());
-      EXPECT_EQ(c.u32(), 0u);  // attachments
-      EXPECT_EQ(c.u32(), 0u);  // metadata
-      rb.stats_chunks = c.u32();
-      c.u64();
-      c.u64();
-      const uint32_t n = c.u32();
-      for (uint32_t i = 0; i < n; i += 10) {
-        const uint16_t ch = c.u16();
-        rb.stats_per_channel[ch] = c.u64();
-      }
-      EXPECT_TRUE(c.done());
+      read_statistics(r.content, chunk_schemas.size(), chunk_channels.size(), &rb);
     } else if (r.opcode == 0x08) {
       ++rb.chunk_indexes;
       check_chunk_index(r.content, at);
