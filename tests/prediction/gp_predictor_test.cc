@@ -225,6 +225,41 @@ TEST(GpPredictor, APersonWhoJustSetOffIsWalkedTowardsThePreferredSpeed) {
             PersonPrediction::Mode::kStationary);
 }
 
+TEST(GpPredictor, ASpeedChangeUnderWayCarriesOnAlongTheSamePath) {
+  // Slowing from 1.0 to 0.6 m/s over the last steps, walking along +x past a wall at y = 1:
+  // the prediction is the constant-velocity path re-timed by w(t) (speed_trend.h).
+  ObservedTrack t{1, {}};
+  double x = 0.0;
+  for (double s : {1.0, 1.0, 1.0, 1.0, 1.0, 0.8, 0.6}) {
+    t.positions_m.push_back(Vec2(x, 0.0));
+    x += 0.4 * s;
+  }
+  t.positions_m.push_back(Vec2(x, 0.0));
+  PredictionScene scene = one_person(t);
+  scene.obstacles = box_field(Box2{Vec2(-2.0, 1.0), Vec2(10.0, 2.0)});
+  GpPredictorParams params = paper();
+  const PersonPrediction plain = GpPredictor(params).predict_person(scene, 0, 4.8);
+  params.speed_trend = SpeedTrendParams{};  // τ = 1 s, k = 3
+  const PersonPrediction slowing = GpPredictor(params).predict_person(scene, 0, 4.8);
+  const SpeedTrend trend = observe_speed_trend(t.positions_m, 0.4, 0.1, params.speed_trend);
+  ASSERT_TRUE(trend.active());
+  EXPECT_NEAR(trend.accel_mps2(), (0.6 - 1.0) / 0.8, 1e-9);
+  for (double dt : {0.4, 1.6, 3.2, 4.8}) {
+    const Vec2 expected = plain.position_at(scene.t_now_s + trend.warped_s(dt));
+    EXPECT_LT((slowing.position_at(scene.t_now_s + dt) - expected).norm(), 1e-6) << dt;
+    EXPECT_LT(slowing.position_at(scene.t_now_s + dt).x(),
+              plain.position_at(scene.t_now_s + dt).x());
+    EXPECT_GT(scene.obstacles->distance(slowing.position_at(scene.t_now_s + dt), nullptr), 0.0);
+  }
+  // Walking at a constant speed, the trend changes nothing.
+  PredictionScene steady = one_person(walking(Vec2(0, 0), Vec2(0.9, 0.2)));
+  const PersonPrediction a = GpPredictor(paper()).predict_person(steady, 0, 4.8);
+  const PersonPrediction b = GpPredictor(params).predict_person(steady, 0, 4.8);
+  for (double dt : {0.4, 2.0, 4.8})
+    EXPECT_LT((a.position_at(steady.t_now_s + dt) - b.position_at(steady.t_now_s + dt)).norm(),
+              1e-9);
+}
+
 TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().qc, 0.2);
   EXPECT_EQ(GpPredictorParams::paper_thor().qc, 0.05);
@@ -237,6 +272,8 @@ TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(p.intention.lambda_per_rad, 1.0);
   EXPECT_EQ(p.speed_prior.full_history_s, 1.6);
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().speed_prior.full_history_s, 0.0);
+  EXPECT_EQ(p.speed_trend.tau_s, 1.0);
+  EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().speed_trend.tau_s, 0.0);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "rhap/planning/avoidance_factor.h"
 #include "rhap/planning/gp_problem.h"
 #include "rhap/prediction/geodesic.h"
+#include "rhap/prediction/speed_trend.h"
 #include "rhap/robot/point_robot.h"
 
 namespace rhap::prediction {
@@ -65,6 +66,7 @@ GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   p.max_goal_hypotheses = 1;
   p.speed_steps = 1;
   p.speed_prior.full_history_s = 0.0;
+  p.speed_trend.tau_s = 0.0;
   return p;
 }
 
@@ -108,6 +110,7 @@ void GpPredictorParams::validate() const {
             discovered_none_prior <= 1.0,
         where, "discovered_none_prior must be in [0, 1]");
   speed_prior.validate(where);
+  speed_trend.validate(where);
   lm.validate();
 }
 
@@ -362,6 +365,19 @@ double trim_route(std::vector<Vec2>& route, double radius_m, Vec2* goal) {
   return length - cut;
 }
 
+// path(t) ← path(t_0 + w(t − t_0)) on the path's own spacing, for t − t_0 in [0, horizon_s],
+// then kept out of obstacles again (the re-timed positions lie on the path, the steps between
+// them may cut a corner).
+void retime(SampledPath& path, const SpeedTrend& trend, double horizon_s,
+            const distance::DistanceField2* obstacles, bool keep_free) {
+  const SampledPath solved = path;
+  const int samples = static_cast<int>(std::ceil(horizon_s / path.dt_s - 1e-9)) + 1;
+  path.positions_m.resize(samples);
+  for (int k = 0; k < samples; ++k)
+    path.positions_m[k] = solved.at(solved.t0_s + trend.warped_s(k * path.dt_s));
+  if (keep_free) keep_in_free_space(path.positions_m, obstacles);
+}
+
 }  // namespace
 
 PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_t person,
@@ -401,11 +417,21 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
     for (auto& c : choice.chosen) c.second = 1.0;
     total = static_cast<double>(choice.chosen.size());
   }
+  // A speed change still under way (only with a full history: a short one is the speed prior's)
+  // re-times every path; the paths are solved far enough ahead for w(horizon).
+  const SpeedTrend trend =
+      static_cast<double>(x.size() - 1) * scene.dt_s >= params_.speed_prior.full_history_s
+          ? observe_speed_trend(x, scene.dt_s, params_.min_speed_mps, params_.speed_trend)
+          : SpeedTrend();
+  const double solve_horizon_s =
+      trend.active()
+          ? std::ceil(trend.warped_s(horizon_s) / params_.path_dt_s - 1e-9) * params_.path_dt_s
+          : horizon_s;
   for (const auto& [goal, weight] : choice.chosen) {
     PredictedHypothesis h;
     h.goal_index = goal;
     h.probability = weight / total;
-    double duration_s = horizon_s;
+    double duration_s = solve_horizon_s;
     if (goal >= 0) {
       h.goal_m = choice.goal_at.at(goal);
       const auto r = choice.route_of.find(goal);
@@ -415,7 +441,8 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
       duration_s =
           std::min(length / std::max(mean_speed, params_.min_speed_mps), params_.max_duration_s);
     }
-    solve(scene, obstacles, out, h, duration_s, horizon_s);
+    solve(scene, obstacles, out, h, duration_s, solve_horizon_s);
+    if (trend.active()) retime(h.path, trend, horizon_s, obstacles, params_.keep_free);
     out.hypotheses.push_back(std::move(h));
   }
 

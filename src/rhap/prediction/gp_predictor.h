@@ -10,7 +10,10 @@
 // Duration T = ‖ĝ − p_now‖ / s̄ (s̄: the mean observed speed over the last speed_steps steps,
 // raised towards a preferred walking speed while the history is short, speed_prior.h); the
 // person stays at ĝ after T. The "none of these goals" hypothesis spans the horizon with no goal
-// factor: constant velocity bent only by obstacles and the robot.
+// factor: constant velocity bent only by obstacles and the robot. With a full history, each
+// path is then re-timed by the observed speed trend, p_h(t) ← p_h(w(t)) (speed_trend.h): a
+// person slowing down or speeding up goes on doing so for about a second. (The robot factor
+// sees the path's times before re-timing.)
 //
 // Hypotheses (calibrated intention, goal_hypotheses.h): p(g_k | O) and p(none | O). The up to
 // max_goal_hypotheses most probable goals above min_hypothesis_probability are solved, plus
@@ -41,6 +44,7 @@
 #include "rhap/prediction/intention.h"
 #include "rhap/prediction/scene.h"
 #include "rhap/prediction/speed_prior.h"
+#include "rhap/prediction/speed_trend.h"
 
 namespace rhap::prediction {
 
@@ -67,7 +71,10 @@ struct GpPredictorParams {
   // A history shorter than speed_prior.full_history_s walks the person at ŝ, s̄ raised towards the
   // preferred speed (speed_prior.h), and v_now keeps its direction at speed ŝ: someone who just
   // appeared or set off is still accelerating.
-  SpeedPriorParams speed_prior;   // s_pref = 1.3 m/s, full from 1.6 s of history
+  SpeedPriorParams speed_prior;  // s_pref = 1.3 m/s, full from 1.6 s of history
+  // With a full history, a speed change over the last steps carries on for τ (speed_trend.h):
+  // every hypothesis's path is re-timed by w(t). τ = 1 s, k = 3 steps, s_max = 1.5 m/s.
+  SpeedTrendParams speed_trend;
   double arrival_radius_m = 0.5;  // goals this close to the person are not candidates
   double max_duration_s = 60.0;   // T is capped here (a very slow walker towards a far goal)
   // The MAP goal is refused (no goal factor) when the person's mean bearing to it, |δθ̄|, exceeds
@@ -119,6 +126,7 @@ struct GpPredictorParams {
     v.field("speed_steps", speed_steps, "s̄: mean step speed over this many steps");
     v.field("min_speed_mps", min_speed_mps, "slower: the person stands still");
     v.group("speed_prior", speed_prior, "a short history walks towards the preferred speed");
+    v.group("speed_trend", speed_trend, "an observed speed change carries on for a while");
     v.field("arrival_radius_m", arrival_radius_m, "goals this close are not candidates");
     v.field("max_duration_s", max_duration_s, "cap of the time to a goal");
     v.field("max_goal_bearing_rad", max_goal_bearing_rad,
