@@ -260,6 +260,36 @@ TEST(GpPredictor, ASpeedChangeUnderWayCarriesOnAlongTheSamePath) {
               1e-9);
 }
 
+TEST(GpPredictor, APersonTurningGoesOnTurningWithoutAGoal) {
+  // Walking at 1 m/s and turning left at 0.5 rad/s: "none" curves left of constant velocity, by
+  // the turn trend (turn_trend.h) on the constant-velocity path.
+  ObservedTrack t{1, {}};
+  Vec2 p(0.0, 0.0);
+  double heading = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    t.positions_m.push_back(p);
+    heading += 0.5 * 0.4;
+    p += 0.4 * Vec2(std::cos(heading), std::sin(heading));
+  }
+  const PredictionScene scene = one_person(t);
+  GpPredictorParams params = paper();
+  const PersonPrediction straight = GpPredictor(params).predict_person(scene, 0, 4.8);
+  params.turn_trend = TurnTrendParams{};
+  const PersonPrediction turning = GpPredictor(params).predict_person(scene, 0, 4.8);
+  const double omega = observe_turn_rate(t.positions_m, 0.4, params.turn_trend);
+  EXPECT_NEAR(omega, 0.5, 1e-9);
+  std::vector<Vec2> expected = straight.path.positions_m;
+  turn_path(expected, straight.path.dt_s, omega, params.turn_trend.tau_s);
+  ASSERT_EQ(turning.path.positions_m.size(), expected.size());
+  for (size_t k = 0; k < expected.size(); ++k)
+    EXPECT_LT((turning.path.positions_m[k] - expected[k]).norm(), 1e-9) << k;
+  // Left of the straight path, relative to the last heading.
+  const Vec2 dir = (t.positions_m.back() - t.positions_m[6]).normalized();
+  const Vec2 off =
+      turning.position_at(scene.t_now_s + 4.8) - straight.position_at(scene.t_now_s + 4.8);
+  EXPECT_GT(dir.x() * off.y() - dir.y() * off.x(), 0.1);
+}
+
 TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().qc, 0.2);
   EXPECT_EQ(GpPredictorParams::paper_thor().qc, 0.05);
@@ -274,6 +304,8 @@ TEST(GpPredictor, PaperPresets) {
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().speed_prior.full_history_s, 0.0);
   EXPECT_EQ(p.speed_trend.tau_s, 1.0);
   EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().speed_trend.tau_s, 0.0);
+  EXPECT_EQ(p.turn_trend.tau_s, 0.5);
+  EXPECT_EQ(GpPredictorParams::paper_oxford_ihm().turn_trend.tau_s, 0.0);
 }
 
 }  // namespace

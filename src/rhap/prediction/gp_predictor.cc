@@ -10,6 +10,7 @@
 #include "rhap/planning/gp_problem.h"
 #include "rhap/prediction/geodesic.h"
 #include "rhap/prediction/speed_trend.h"
+#include "rhap/prediction/turn_trend.h"
 #include "rhap/robot/point_robot.h"
 
 namespace rhap::prediction {
@@ -67,6 +68,7 @@ GpPredictorParams GpPredictorParams::paper_oxford_ihm() {
   p.speed_steps = 1;
   p.speed_prior.full_history_s = 0.0;
   p.speed_trend.tau_s = 0.0;
+  p.turn_trend.tau_s = 0.0;
   return p;
 }
 
@@ -111,6 +113,7 @@ void GpPredictorParams::validate() const {
         where, "discovered_none_prior must be in [0, 1]");
   speed_prior.validate(where);
   speed_trend.validate(where);
+  turn_trend.validate(where);
   lm.validate();
 }
 
@@ -365,17 +368,13 @@ double trim_route(std::vector<Vec2>& route, double radius_m, Vec2* goal) {
   return length - cut;
 }
 
-// path(t) ← path(t_0 + w(t − t_0)) on the path's own spacing, for t − t_0 in [0, horizon_s],
-// then kept out of obstacles again (the re-timed positions lie on the path, the steps between
-// them may cut a corner).
-void retime(SampledPath& path, const SpeedTrend& trend, double horizon_s,
-            const distance::DistanceField2* obstacles, bool keep_free) {
+// path(t) ← path(t_0 + w(t − t_0)) on the path's own spacing, for t − t_0 in [0, horizon_s].
+void retime(SampledPath& path, const SpeedTrend& trend, double horizon_s) {
   const SampledPath solved = path;
   const int samples = static_cast<int>(std::ceil(horizon_s / path.dt_s - 1e-9)) + 1;
   path.positions_m.resize(samples);
   for (int k = 0; k < samples; ++k)
     path.positions_m[k] = solved.at(solved.t0_s + trend.warped_s(k * path.dt_s));
-  if (keep_free) keep_in_free_space(path.positions_m, obstacles);
 }
 
 }  // namespace
@@ -419,10 +418,13 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
   }
   // A speed change still under way (only with a full history: a short one is the speed prior's)
   // re-times every path; the paths are solved far enough ahead for w(horizon).
+  const bool full_history =
+      static_cast<double>(x.size() - 1) * scene.dt_s >= params_.speed_prior.full_history_s;
   const SpeedTrend trend =
-      static_cast<double>(x.size() - 1) * scene.dt_s >= params_.speed_prior.full_history_s
-          ? observe_speed_trend(x, scene.dt_s, params_.min_speed_mps, params_.speed_trend)
-          : SpeedTrend();
+      full_history ? observe_speed_trend(x, scene.dt_s, params_.min_speed_mps, params_.speed_trend)
+                   : SpeedTrend();
+  const double turn_rate_radps =
+      full_history ? observe_turn_rate(x, scene.dt_s, params_.turn_trend) : 0.0;
   const double solve_horizon_s =
       trend.active()
           ? std::ceil(trend.warped_s(horizon_s) / params_.path_dt_s - 1e-9) * params_.path_dt_s
@@ -442,7 +444,15 @@ PersonPrediction GpPredictor::predict_person(const PredictionScene& scene, size_
           std::min(length / std::max(mean_speed, params_.min_speed_mps), params_.max_duration_s);
     }
     solve(scene, obstacles, out, h, duration_s, solve_horizon_s);
-    if (trend.active()) retime(h.path, trend, horizon_s, obstacles, params_.keep_free);
+    const bool turns = goal < 0 && turn_rate_radps != 0.0;
+    if (trend.active() || turns) {
+      if (trend.active()) retime(h.path, trend, horizon_s);
+      if (turns)
+        turn_path(h.path.positions_m, h.path.dt_s, turn_rate_radps, params_.turn_trend.tau_s);
+      // The re-timed positions lie on the path, but the steps between them may cut a corner,
+      // and a turned path may meet an obstacle: kept out of them again.
+      if (params_.keep_free) keep_in_free_space(h.path.positions_m, obstacles);
+    }
     out.hypotheses.push_back(std::move(h));
   }
 

@@ -12,8 +12,9 @@
 // person stays at ĝ after T. The "none of these goals" hypothesis spans the horizon with no goal
 // factor: constant velocity bent only by obstacles and the robot. With a full history, each
 // path is then re-timed by the observed speed trend, p_h(t) ← p_h(w(t)) (speed_trend.h): a
-// person slowing down or speeding up goes on doing so for about a second. (The robot factor
-// sees the path's times before re-timing.)
+// person slowing down or speeding up goes on doing so for about a second; and the "none" path
+// goes on turning as the person was turning (turn_trend.h). (The robot factor sees the path
+// before both.)
 //
 // Hypotheses (calibrated intention, goal_hypotheses.h): p(g_k | O) and p(none | O). The up to
 // max_goal_hypotheses most probable goals above min_hypothesis_probability are solved, plus
@@ -45,6 +46,7 @@
 #include "rhap/prediction/scene.h"
 #include "rhap/prediction/speed_prior.h"
 #include "rhap/prediction/speed_trend.h"
+#include "rhap/prediction/turn_trend.h"
 
 namespace rhap::prediction {
 
@@ -75,6 +77,9 @@ struct GpPredictorParams {
   // With a full history, a speed change over the last steps carries on for τ (speed_trend.h):
   // every hypothesis's path is re-timed by w(t). τ = 1 s, k = 3 steps, s_max = 1.5 m/s.
   SpeedTrendParams speed_trend;
+  // With a full history, the "none" path goes on turning as the person was turning, for τ
+  // (turn_trend.h): τ = 0.5 s, k = 3 steps of at least 0.3 m/s.
+  TurnTrendParams turn_trend;
   double arrival_radius_m = 0.5;  // goals this close to the person are not candidates
   double max_duration_s = 60.0;   // T is capped here (a very slow walker towards a far goal)
   // The MAP goal is refused (no goal factor) when the person's mean bearing to it, |δθ̄|, exceeds
@@ -127,6 +132,7 @@ struct GpPredictorParams {
     v.field("min_speed_mps", min_speed_mps, "slower: the person stands still");
     v.group("speed_prior", speed_prior, "a short history walks towards the preferred speed");
     v.group("speed_trend", speed_trend, "an observed speed change carries on for a while");
+    v.group("turn_trend", turn_trend, "an observed turn carries on for a while");
     v.field("arrival_radius_m", arrival_radius_m, "goals this close are not candidates");
     v.field("max_duration_s", max_duration_s, "cap of the time to a goal");
     v.field("max_goal_bearing_rad", max_goal_bearing_rad,
