@@ -385,7 +385,7 @@ Command add_predict(CLI::App& root) {
   o->data.add_to(eval, true);
   eval->add_option("--methods", o->methods,
                    "comma list of cvm, lvm, atlas-cvm, sof, zan, kara, rhap, rhap-no-intent, "
-                   "rhap-no-robot, rhap-no-map, rhap-no-blend, rhap-paper")
+                   "rhap-no-robot, rhap-no-map, rhap-no-blend, rhap-no-trend, rhap-paper")
       ->default_val(o->methods);
   eval->add_option("--horizons", o->horizons, "prediction horizons in s")->default_val(o->horizons);
   eval->add_option("--protocol", o->protocol, "atlas (centred smoothing) or atlas-causal")

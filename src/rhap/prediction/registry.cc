@@ -35,9 +35,9 @@ Params social_force_params(const std::string& set) {
 }  // namespace
 
 std::vector<std::string> predictor_names() {
-  return {"cvm",           "lvm",         "atlas-cvm",     "sof",
-          "zan",           "kara",        "rhap",          "rhap-no-intent",
-          "rhap-no-robot", "rhap-no-map", "rhap-no-blend", "rhap-paper"};
+  return {"cvm",           "lvm",           "atlas-cvm",      "sof",           "zan",
+          "kara",          "rhap",          "rhap-no-intent", "rhap-no-robot", "rhap-no-map",
+          "rhap-no-blend", "rhap-no-trend", "rhap-paper"};
 }
 
 GpPredictorParams gp_predictor_preset(const std::string& name) {
@@ -66,17 +66,18 @@ std::unique_ptr<Predictor> make_predictor(const std::string& m, const PredictorC
   } else if (m == "kara") {
     p = std::make_unique<KaraPredictor>(social_force_params<KaraParams>(sp));
   } else if (m == "rhap" || m == "rhap-no-intent" || m == "rhap-no-robot" || m == "rhap-no-map" ||
-             m == "rhap-no-blend" || m == "rhap-paper") {
+             m == "rhap-no-blend" || m == "rhap-no-trend" || m == "rhap-paper") {
     GpPredictorParams g = m == "rhap-paper" ? GpPredictorParams::paper_thor() : choice.rhap;
     g.use_goals = m != "rhap-no-intent";
     g.use_robot = m != "rhap-no-robot";
     g.use_map = m != "rhap-no-map";
     if (m == "rhap-no-blend") g.blend = false;
+    if (m == "rhap-no-trend") g.speed_trend.tau_s = g.turn_trend.tau_s = 0.0;
     p = std::make_unique<GpPredictor>(g);
   } else {
     throw Error("--methods: unknown method '" + m +
                 "'; use cvm, lvm, atlas-cvm, sof, zan, kara, rhap, rhap-no-intent, "
-                "rhap-no-robot, rhap-no-map, rhap-no-blend, rhap-paper");
+                "rhap-no-robot, rhap-no-map, rhap-no-blend, rhap-no-trend, rhap-paper");
   }
   return std::make_unique<Named>(m, std::move(p));
 }

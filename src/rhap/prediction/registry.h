@@ -4,7 +4,7 @@
 //   cvm, lvm, atlas-cvm            constant velocity (last step / mean step / ATLAS's variant)
 //   sof, zan, kara                 social forces (ATLAS's parameter sets)
 //   rhap                           the GP predictor with PredictorChoice::rhap
-//   rhap-no-intent | -no-robot | -no-map | -no-blend   its ablations
+//   rhap-no-intent | -no-robot | -no-map | -no-blend | -no-trend   its ablations
 //   rhap-paper                     the paper's method as published (GpPredictorParams::paper_thor)
 #include <memory>
 #include <string>
