@@ -9,10 +9,12 @@
 
 #include "commands.h"
 #include "dataset_input.h"
+#include "output_path.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/io/datasets.h"
 #include "rhap/io/heatmap.h"
+#include "rhap/io/output_files.h"
 #include "rhap/io/prediction_map.h"
 #include "rhap/io/ros_map.h"
 #include "rhap/sim/arena.h"
@@ -59,6 +61,10 @@ void draw_tracks(const std::string& path, const grid::Grid<float, 2>& sdf,
 int run_generate(const GenerateOptions& o) {
   check(o.arena == "oxford-ihm", "--arena", "'" + o.arena + "' is unknown; use oxford-ihm");
   check(std::isfinite(o.minutes) && o.minutes > 0, "--minutes", "must be > 0");
+  check_output_folder(o.out, "out");
+  check_output_folder(o.png, "--png");
+  check_not_input(o.png, "--png", {{"--map", o.map}, {"--goals", o.goals}});
+  check_not_input(o.out, "out", {{"--map", o.map}, {"--goals", o.goals}});
   grid::Grid<float, 2> sdf;
   grid::OccupancyGrid2 occupancy;
   if (o.map.empty()) {
@@ -78,14 +84,23 @@ int run_generate(const GenerateOptions& o) {
   std::cerr << "rhap: simulating " << o.walkers << " walkers for " << o.minutes << " min in the "
             << o.arena << " arena (seed " << o.seed << ")\n";
   const sim::WalkerDataset d = sim::generate_walker_dataset(sdf, goals, p, o.seed);
-  io::write_csv_tracks(o.out, d.dataset);
+  // The tracks, their goals, the map (YAML + PGM) and the picture appear together or not at all
+  // (--map or --goals may name the files written here: they were read above).
+  io::OutputFiles files;
+  files.write(o.out, [&](const std::string& t) { io::write_csv_tracks(t, d.dataset); });
   const std::string goals_path = sibling(o.out, ".goals.txt");
-  io::write_points(goals_path, d.goals_m, "true goals of " + o.out + " (x_m y_m)");
+  files.write(goals_path, [&](const std::string& t) {
+    io::write_points(t, d.goals_m, "true goals of " + o.out + " (x_m y_m)");
+  });
   const std::string map_path = sibling(o.out, ".map.yaml");
-  io::write_ros_map(map_path, occupancy);
+  io::write_ros_map(files, map_path, occupancy);
   size_t rows = 0;
   for (const auto& t : d.dataset.tracks) rows += t.times_s.size();
-  if (!o.png.empty()) draw_tracks(o.png, sdf, d.dataset, d.goals_m, "walkers: " + o.out);
+  if (!o.png.empty())
+    files.write(o.png, [&](const std::string& t) {
+      draw_tracks(t, sdf, d.dataset, d.goals_m, "walkers: " + o.out);
+    });
+  files.commit();
   if (o.json) {
     nlohmann::json goals_json = nlohmann::json::array();
     for (size_t k = 0; k < d.goals_m.size(); ++k)
@@ -138,6 +153,10 @@ void draw_map_under(const io::PredictionMap& m, io::HeatmapCanvas* c) {
 }
 
 int run_discover(const DiscoverOptions& o) {
+  check_output_folder(o.png, "--png");
+  check_not_input(
+      o.png, "--png",
+      {{"--dataset", o.data.path}, {"--map", o.data.map_path}, {"--true-goals", o.true_goals}});
   DatasetOptions opts = o.data;
   opts.goals_path.clear();  // always discover
   // The picture's map: --map, else the map `dataset generate` wrote beside the tracks.

@@ -18,6 +18,7 @@
 #include "rhap/grid/collapse.h"
 #include "rhap/grid/occupancy.h"
 #include "rhap/io/heatmap.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::cli {
 namespace {
@@ -113,8 +114,11 @@ int run_demo(const DemoOptions& o) {
   h.max_distance_m = 2.0;
   h.title = "static signed distance field at z = 0.5 m";
   const std::string static_png = out_dir + "/static_field.png";
-  io::write_png(static_png,
-                io::render_distance_heatmap(distance::slice_at_height(*field, xy, 0.5), h).image);
+  io::OutputFiles files;  // both pictures or neither
+  files.write(static_png, [&](const std::string& t) {
+    io::write_png(t,
+                  io::render_distance_heatmap(distance::slice_at_height(*field, xy, 0.5), h).image);
+  });
   std::vector<cv::Mat> panels;
   for (double t : {0.0, 2.5, 5.0}) {
     std::ostringstream title;
@@ -136,7 +140,8 @@ int run_demo(const DemoOptions& o) {
   cv::Mat strip;
   cv::vconcat(panels, strip);
   const std::string composite_png = out_dir + "/composite_fields.png";
-  io::write_png(composite_png, strip);
+  files.write(composite_png, [&](const std::string& t) { io::write_png(t, strip); });
+  files.commit();
   text << "  wrote " << static_png << " and " << composite_png << "\n";
   if (o.json) {
     nlohmann::json j = {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "output_path.h"
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/distance/edt.h"
@@ -83,6 +84,8 @@ Command add_edt(CLI::App& root) {
   app->add_flag("--json", o->json,
                 "print a summary (shape, occupied voxels, distance range, time) as JSON");
   return {app, [o] {
+            // IN may be OUT: the array is read fully before the result replaces it.
+            check_output_folder(o->out, "out");
             const io::NpyArray array = io::read_npy(o->in);
             if (array.shape.size() == 2) return run_edt<2>(array, *o);
             if (array.shape.size() == 3) return run_edt<3>(array, *o);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "output_path.h"
 #include "rhap/core/timer.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/occupancy.h"
@@ -23,7 +24,10 @@ struct FieldOptions {
 int run_field(const FieldOptions& o) {
   io::RosMapOptions map_options;
   map_options.unknown_is_occupied = o.unknown_occupied;
+  check_output_folder(o.png, "--png");
+  check_not_input(o.png, "--png", {{"map", o.map}});
   const io::RosMap map = io::read_ros_map(o.map, map_options);
+  check_not_input(o.png, "--png", {{"the map's image", map.image_path}});
   Stopwatch sw;
   const grid::Grid<float, 2> sdf = distance::signed_distance(map.occupancy);
   const double edt_ms = sw.elapsed_ms();

@@ -20,8 +20,10 @@
 #include <sstream>
 
 #include "commands.h"
+#include "output_path.h"
 #include "rhap/core/error.h"
 #include "rhap/distance/grid_field.h"
+#include "rhap/io/output_files.h"
 #include "rhap/perception/segmenter.h"
 #include "rhap/prediction/baselines.h"
 #include "rhap/prediction/evaluate.h"
@@ -112,6 +114,7 @@ nlohmann::json mot_json(const perception::ClearMotResult& r) {
 }
 
 int run_eval(const PerceiveOptions& o) {
+  check_output_folder(o.tracks_csv, "--tracks-csv");
   std::vector<std::string> names = o.scenarios;
   if (names.empty() || (names.size() == 1 && names[0] == "all"))
     names = sim::perception_sequence_names();
@@ -144,14 +147,18 @@ int run_eval(const PerceiveOptions& o) {
     std::cerr << "\n";
   }
   if (!o.tracks_csv.empty()) {
-    std::ofstream f(o.tracks_csv);
-    check(f.good(), "--tracks-csv", "cannot write " + o.tracks_csv);
-    f << "# perceived tracks: sequence, t_s, track id, x_m, y_m (map frame)\n"
-         "sequence,t_s,id,x_m,y_m\n";
-    for (const auto& r : results)
-      for (const auto& p : r.perceived)
-        f << r.sequence << "," << p.t_s << "," << p.track_id << "," << p.position_m.x() << ","
-          << p.position_m.y() << "\n";
+    io::write_file_atomically(o.tracks_csv, [&](const std::string& temp) {
+      std::ofstream f(temp);
+      check(f.good(), "--tracks-csv", "cannot write " + o.tracks_csv);
+      f << "# perceived tracks: sequence, t_s, track id, x_m, y_m (map frame)\n"
+           "sequence,t_s,id,x_m,y_m\n";
+      for (const auto& r : results)
+        for (const auto& p : r.perceived)
+          f << r.sequence << "," << p.t_s << "," << p.track_id << "," << p.position_m.x() << ","
+            << p.position_m.y() << "\n";
+      f.close();
+      check(f.good(), "--tracks-csv", "cannot write " + o.tracks_csv);
+    });
   }
   if (o.json) {
     nlohmann::json rows = nlohmann::json::array();

@@ -19,10 +19,12 @@
 #include "output_path.h"
 #include "parse_vector.h"
 #include "rhap/core/error.h"
+#include "rhap/core/memory_budget.h"
 #include "rhap/distance/edt.h"
 #include "rhap/distance/grid_field.h"
 #include "rhap/grid/collapse.h"
 #include "rhap/io/heatmap.h"
+#include "rhap/io/output_files.h"
 #include "rhap/io/scene.h"
 #include "rhap/planning/planner.h"
 #include "rhap/robot/planar_arm.h"
@@ -281,7 +283,16 @@ planning::PlanResult solve(const PlanOptions& o, const io::Scene& scene,
 }
 
 int run_plan(const PlanOptions& o) {
+  // Every output is checked before the planning starts, and none is written over an input.
+  check_output_folder(o.csv, "--csv");
+  check_output_folder(o.png, "--png");
   check_output_folder(o.mcap, "--mcap");
+  check_distinct_outputs({{"--csv", o.csv}, {"--png", o.png}, {"--mcap", o.mcap}});
+  const std::vector<std::pair<std::string, std::string>> inputs = {
+      {"--scene", o.scene}, {"--robot", o.robot}, {"--spheres", o.spheres}, {"--config", o.config}};
+  for (const auto& [option, path] :
+       {std::pair<std::string, std::string>{"--csv", o.csv}, {"--png", o.png}, {"--mcap", o.mcap}})
+    check_not_input(path, option, inputs);
   const io::Scene scene = io::read_scene(o.scene);
   const std::string robot_name = o.robot.empty() ? scene.robot : o.robot;
   check(!robot_name.empty(), o.scene, "the scene names no robot; pass --robot");
@@ -305,10 +316,31 @@ int run_plan(const PlanOptions& o) {
         "robot '" + robot->name() + "' is planar; it needs a 2-D scene");
   check(planar || scene.dimensions == 3, o.scene,
         "robot '" + robot->name() + "' is 3-D; it needs a 3-D scene");
+  // The grids the planning holds at once, against the memory limit in total.
+  {
+    const uint64_t voxels = static_cast<uint64_t>(scene.geometry.count());
+    const uint64_t columns = static_cast<uint64_t>(scene.geometry.size.x()) *
+                             static_cast<uint64_t>(scene.geometry.size.y());
+    MemoryBudget b(o.scene + ": planning on " + grid::describe(scene.geometry));
+    b.add("occupancy", voxels, 1).add("signed distance field", voxels, 4);
+    if (planar) {
+      b.add("floor occupancy", columns, 1).add("copy of the field for the outputs", columns, 4);
+    } else if (!o.png.empty() || !o.mcap.empty()) {
+      b.add("floor occupancy and field", columns, 5);
+      if (!o.png.empty()) b.add("occupancy for the side view", voxels, 1);
+    }
+    b.check();
+  }
   const planning::PlanResult res =
       planar ? solve<2>(o, scene, robot, r, &floor_sdf) : solve<3>(o, scene, robot, r, &floor_sdf);
-  if (!o.csv.empty()) write_csv(o.csv, res.trajectory, *robot);
-  if (!o.png.empty()) draw_plan(o.png, floor_sdf, res.trajectory, *robot, res, scene);
+  // The CSV, the picture and the MCAP file appear together once all are written.
+  io::OutputFiles files;
+  if (!o.csv.empty())
+    files.write(o.csv, [&](const std::string& t) { write_csv(t, res.trajectory, *robot); });
+  if (!o.png.empty())
+    files.write(o.png, [&](const std::string& t) {
+      draw_plan(t, floor_sdf, res.trajectory, *robot, res, scene);
+    });
   nlohmann::json j = {{"scene", scene.name},
                       {"robot", robot->name()},
                       {"status", planning::to_string(res.status)},
@@ -332,7 +364,11 @@ int run_plan(const PlanOptions& o) {
                      {"lambda", st.lambda},
                      {"rejected", st.rejected}});
   j["solver_log"] = steps;  // one entry per accepted LM step
-  if (!o.mcap.empty()) write_plan_mcap(o.mcap, scene, *robot, res, floor_sdf, j);
+  if (!o.mcap.empty())
+    files.write(o.mcap, [&](const std::string& t) {
+      write_plan_mcap(t, scene, *robot, res, floor_sdf, j);
+    });
+  files.commit();
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {

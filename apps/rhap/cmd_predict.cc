@@ -21,9 +21,11 @@
 #include "config_sections.h"
 #include "dataset_input.h"
 #include "json_file.h"
+#include "output_path.h"
 #include "parse_vector.h"
 #include "plot.h"
 #include "rhap/core/error.h"
+#include "rhap/io/output_files.h"
 #include "rhap/prediction/causal_goals.h"
 #include "rhap/prediction/diagnosis.h"
 #include "rhap/prediction/evaluate.h"
@@ -168,7 +170,7 @@ void print_table(const EvaluationTable& t, bool json, const std::string& extra_k
 
 // The diagnosis at one horizon (diagnosis.h) and a picture of the K people rhap predicts worst.
 void run_diagnosis(const EvalOptions& o, const DatasetInput& in, const ProtocolParams& protocol,
-                   const EvaluationParams& params) {
+                   const EvaluationParams& params, io::OutputFiles& files) {
   const std::vector<int> steps = horizon_steps({o.diagnose_horizon_s}, protocol.step_s);
   const int longest =
       *std::max_element(protocol.horizon_steps.begin(), protocol.horizon_steps.end());
@@ -184,7 +186,7 @@ void run_diagnosis(const EvalOptions& o, const DatasetInput& in, const ProtocolP
             << " people of " << problems.size() << " problems\n";
   if (o.diagnose) std::cout << "\n" << format_diagnosis(rows);
   if (!o.diagnose_rows.empty()) {
-    std::ofstream f(o.diagnose_rows);
+    std::ofstream f(files.add(o.diagnose_rows));
     check(f.good(), o.diagnose_rows, "cannot open for writing");
     f << "problem,id,t_now_s,rhap_ade_m,cvm_ade_m,rhap_fde_m,cvm_fde_m,cause,true_goal,"
          "predicted_goal,true_goal_posterior,none_posterior,predicted_arrival_s,true_arrival_s,"
@@ -203,6 +205,7 @@ void run_diagnosis(const EvalOptions& o, const DatasetInput& in, const ProtocolP
         << d.none_posterior << "," << d.predicted_arrival_s << "," << d.true_arrival_s << ","
         << bearing << "," << distance << "\n";
     }
+    f.close();
     check(f.good(), o.diagnose_rows, "write failed");
   }
   if (o.plot_worst <= 0) return;
@@ -260,7 +263,7 @@ void run_diagnosis(const EvalOptions& o, const DatasetInput& in, const ProtocolP
     }
     panels.push_back(std::move(panel));
   }
-  write_scene_plot(o.plot_worst_path, panels, 3);
+  files.write(o.plot_worst_path, [&](const std::string& t) { write_scene_plot(t, panels, 3); });
 }
 
 int run_eval(EvalOptions o) {
@@ -271,6 +274,22 @@ int run_eval(EvalOptions o) {
           "--plot-worst", "needs K OUT.png with K >= 1, e.g. --plot-worst 6 worst.png");
     o.plot_worst = std::stoi(k);
     o.plot_worst_path = o.plot_worst_args[1];
+  }
+  // Every output is checked before the evaluation starts, and none is written over an input.
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--out", o.out},
+      {"--plot", o.plot},
+      {"--diagnose-rows", o.diagnose_rows},
+      {"--plot-worst", o.plot_worst_path}};
+  check_distinct_outputs(outputs);
+  for (const auto& [option, path] : outputs) {
+    check_output_folder(path, option);
+    check_not_input(path, option,
+                    {{"--dataset", o.data.path},
+                     {"--goals", o.data.goals_path},
+                     {"--map", o.data.map_path},
+                     {"--homography", o.data.homography_path},
+                     {"--obstacles", o.data.obstacles_path}});
   }
   const DatasetInput in = load_dataset_input(o.data, true);
   ProtocolParams protocol = o.protocol == "atlas"          ? ProtocolParams::atlas()
@@ -350,14 +369,22 @@ int run_eval(EvalOptions o) {
     goals.push_back(
         {{"x_m", in.goals_m[k].x()}, {"y_m", in.goals_m[k].y()}, {"prior", in.goal_prior[k]}});
   print_table(table, o.json, "goals", goals);
-  if (!o.out.empty()) write_json_file(o.out, nlohmann::json(table));
-  if (!o.plot.empty()) plot_table(o.plot, table);
+  // The table, the plots and the diagnosis rows appear together once all are written.
+  io::OutputFiles files;
+  if (!o.out.empty())
+    files.write(o.out, [&](const std::string& t) { write_json_file(t, nlohmann::json(table)); });
+  if (!o.plot.empty()) files.write(o.plot, [&](const std::string& t) { plot_table(t, table); });
   if (o.diagnose || o.plot_worst > 0 || !o.diagnose_rows.empty())
-    run_diagnosis(o, in, protocol, params);
+    run_diagnosis(o, in, protocol, params, files);
+  files.commit();
   return 0;
 }
 
 int run_merge(const std::vector<std::string>& files, bool json, const std::string& plot) {
+  check_output_folder(plot, "--plot");
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const std::string& f : files) inputs.emplace_back("parts", f);
+  check_not_input(plot, "--plot", inputs);
   std::vector<EvaluationTable> shards;
   for (const std::string& path : files) {
     const nlohmann::json j = read_json_file(path);

@@ -12,9 +12,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "output_path.h"
 #include "rhap/core/error.h"
 #include "rhap/core/timer.h"
 #include "rhap/io/image_codec.h"
+#include "rhap/io/output_files.h"
 #include "rhap/robot/spherize.h"
 #include "rhap/robot/urdf_robot.h"
 
@@ -144,6 +146,12 @@ void write_picture(const std::string& path, const std::string& title, const robo
 }
 
 int run_spherize(const SpherizeOptions& o) {
+  check_output_folder(o.out, "--out");
+  check_output_folder(o.png, "--png");
+  check_distinct_outputs({{"--out", o.out}, {"--png", o.png}});
+  // --like may be --out (the header is read before the file is replaced); the URDF may not.
+  check_not_input(o.out, "--out", {{"urdf", o.urdf}});
+  check_not_input(o.png, "--png", {{"urdf", o.urdf}, {"--like", o.like}});
   check(std::isfinite(o.params.tolerance_m) && o.params.tolerance_m > 0, "--tolerance",
         "must be > 0 m, got " + format_number(o.params.tolerance_m));
   check(o.params.target_coverage > 0 && o.params.target_coverage <= 1, "--coverage",
@@ -168,17 +176,23 @@ int run_spherize(const SpherizeOptions& o) {
   const std::string urdf_xml((std::istreambuf_iterator<char>(urdf_in)),
                              std::istreambuf_iterator<char>());
   const robot::UrdfRobot robot = robot::UrdfRobot::parse(urdf_xml, yaml, o.urdf, o.out);
-  {
-    std::ofstream out(o.out);
+  // The sphere file and the picture appear together once both are written.
+  io::OutputFiles files;
+  files.write(o.out, [&](const std::string& temp) {
+    std::ofstream out(temp);
     out << yaml;
+    out.close();
     if (!out) throw Error(o.out + ": cannot write the sphere file");
-  }
+  });
   if (!o.png.empty()) {
-    write_picture(o.png,
-                  "collision spheres of " + o.urdf + " (tolerance " +
-                      format_number(o.params.tolerance_m) + " m)",
-                  robot, geometry, fits);
+    files.write(o.png, [&](const std::string& temp) {
+      write_picture(temp,
+                    "collision spheres of " + o.urdf + " (tolerance " +
+                        format_number(o.params.tolerance_m) + " m)",
+                    robot, geometry, fits);
+    });
   }
+  files.commit();
   int total = 0;
   double worst_protrusion = 0.0, min_coverage = 1.0;
   for (const auto& f : fits) {

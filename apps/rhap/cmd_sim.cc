@@ -22,6 +22,7 @@
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
 #include "rhap/core/timer.h"
+#include "rhap/io/output_files.h"
 #include "rhap/io/scenario.h"
 #include "rhap/perception/segmenter.h"
 #include "rhap/sim/episode.h"
@@ -95,25 +96,27 @@ int print_experiment(const sim::ExperimentResult& result, const sim::ExperimentP
   } else {
     std::cout << sim::format_table(result, ep);
   }
-  if (!o.plot.empty()) {
-    write_outcome_plot(o.plot, result.rows, sim::to_string(ep.episode.people));
-    std::cerr << "rhap sim: wrote " << o.plot << "\n";
-  }
+  // The plot, the replay and the MCAP files appear together, once all are written.
+  io::OutputFiles files;
+  if (!o.plot.empty())
+    files.write(o.plot, [&](const std::string& t) {
+      write_outcome_plot(t, result.rows, sim::to_string(ep.episode.people));
+    });
   nlohmann::json summary = nlohmann::json::array();
   for (const sim::RunSummary& r : result.rows) summary.push_back(r.json(true));
-  if (!o.html.empty()) {
-    write_replay_html(o.html, ep.scenarios, result.recorded, summary);
-    std::cerr << "rhap sim: wrote " << o.html << "\n";
-  }
+  if (!o.html.empty())
+    files.write(o.html, [&](const std::string& t) {
+      write_replay_html(t, ep.scenarios, result.recorded, summary);
+    });
   if (!o.mcap.empty()) {
     sim::SimMcapParams mp;
     mp.planning_person_radius_m = ep.episode.planning_person_radius_m;
     mp.radius_growth_mps = ep.episode.radius_growth_mps;
     mp.camera_images = std::count(ep.sensings.begin(), ep.sensings.end(), sim::Sensing::kRgbd) > 0;
-    for (const std::string& f :
-         sim::write_sim_mcap(o.mcap, ep.scenarios, result.recorded, summary, mp))
-      std::cerr << "rhap sim: wrote " << f << "\n";
+    sim::write_sim_mcap(o.mcap, ep.scenarios, result.recorded, summary, mp, &files);
   }
+  files.commit();
+  for (const std::string& f : files.targets()) std::cerr << "rhap sim: wrote " << f << "\n";
   return 0;
 }
 
@@ -170,6 +173,7 @@ int run_sim(const SimOptions& o) {
   check_output_folder(o.html, "--html");
   check_output_folder(o.plot, "--plot");
   check_output_folder(o.mcap, "--mcap");
+  check_distinct_outputs({{"--html", o.html}, {"--plot", o.plot}, {"--mcap", o.mcap}});
   sim::ExperimentParams ep;
   ep.scenarios = scenarios;
   ep.modes = modes;
@@ -223,10 +227,17 @@ int run_sim(const SimOptions& o) {
 int run_merge(const std::vector<std::string>& files, const SimOptions& o) {
   check_output_folder(o.html, "--html");
   check_output_folder(o.plot, "--plot");
+  check_output_folder(o.mcap, "--mcap");
+  check_distinct_outputs({{"--html", o.html}, {"--plot", o.plot}, {"--mcap", o.mcap}});
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const std::string& f : files) inputs.emplace_back("parts", f);
+  for (const auto& [option, path] : {std::pair<std::string, std::string>{"--html", o.html},
+                                     {"--plot", o.plot},
+                                     {"--mcap", o.mcap}})
+    check_not_input(path, option, inputs);
   std::vector<nlohmann::json> parts;
   for (const std::string& f : files) parts.push_back(read_json_file(f));
   sim::MergedExperiment merged = sim::merge_shards(parts, files);
-  check_output_folder(o.mcap, "--mcap");
   if (!o.html.empty() || !o.mcap.empty()) {
     check(merged.params.record_first_seed, o.html.empty() ? "--mcap" : "--html",
           "the shards kept no replay frames: run them with --html or --mcap too (any path)");

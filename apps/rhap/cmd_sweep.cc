@@ -65,6 +65,7 @@ int run_task(const SweepOptions& o) {
   check(!o.out.empty(), "--out", "give the part file to write");
   check(o.jobs >= 0, "--jobs", "must be >= 0 (0: all cores)");
   check_output_folder(o.out, "--out");
+  check_not_input(o.out, "--out", {{"spec", o.spec}});
   const sim::SweepSpec spec = sim::read_sweep_spec(o.spec);
   Stopwatch clock;
   const nlohmann::json part = sim::run_sweep_task(spec, o.task, o.jobs);
@@ -140,6 +141,9 @@ void write_sweep_plot(const std::string& path, const sim::SweepTable& t) {
 
 int run_merge(const SweepOptions& o) {
   check_output_folder(o.png, "--png");
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const std::string& f : o.parts) inputs.emplace_back("parts", f);
+  check_not_input(o.png, "--png", inputs);
   std::vector<nlohmann::json> parts;
   for (const std::string& f : o.parts) parts.push_back(read_json_file(f));
   const sim::SweepTable table = sim::merge_sweep(parts, o.parts);

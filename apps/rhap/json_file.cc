@@ -1,11 +1,9 @@
 #include "json_file.h"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <fstream>
 
 #include "rhap/core/error.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::cli {
 
@@ -20,21 +18,13 @@ nlohmann::json read_json_file(const std::string& path) {
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j, int indent) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    check(f.good(), path, "cannot open '" + tmp + "' for writing");
+  io::write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream f(temp);
+    check(f.good(), path, "cannot open for writing");
     f << j.dump(indent) << "\n";
     f.close();
-    if (!f.good()) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot rename '" + tmp + "' into place");
-  }
+    check(f.good(), path, "write failed");
+  });
 }
 
 }  // namespace rhap::cli

@@ -9,6 +9,7 @@
 #include "rhap/core/error.h"
 #include "rhap/distance/edt.h"
 #include "rhap/grid/collapse.h"
+#include "rhap/io/output_files.h"
 #include "rhap/robot/registry.h"
 #include "rhap/sim/run_summary.h"
 
@@ -138,10 +139,13 @@ void write_replay_html(const std::string& path, const std::vector<io::Scenario>&
   for (size_t p = data.find("</"); p != std::string::npos; p = data.find("</", p + 2))
     data.replace(p, 2, "<\\/");
   html.replace(at, marker.size(), data);
-  std::ofstream out(path);
-  check(out.good(), path, "cannot open for writing");
-  out << html;
-  check(out.good(), path, "write failed");
+  io::write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    check(out.good(), path, "cannot open for writing");
+    out << html;
+    out.close();
+    check(out.good(), path, "write failed");
+  });
 }
 
 }  // namespace rhap::cli

@@ -47,6 +47,7 @@ h = b\"{'descr': '|u1', 'fortran_order': False, 'shape': (2, 2), }\"
 h = h + b' ' * (118 - 10 - len(h) - 1) + b'\\n'
 open('grid.npy', 'wb').write(b'\\x93NUMPY\\x01\\x00' + len(h).to_bytes(2, 'little') + h + b'\\x00\\x01\\x00\\x00')"
 printf 'name: x\ndimensions: 2\nsize: [4294967296, 4294967296]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\n' >huge.yaml
+printf 'name: x\ndimensions: 2\nsize: [80000, 80000]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\n' >wide.yaml
 printf 'name: x\nname: y\ndimensions: 2\nsize: [10, 10]\nvoxel_size_m: 0.1\norigin_m: [0, 0]\n' >twice.yaml
 printf '? [a, b]\n: 1\nname: x\n' >complex.yaml
 /usr/bin/python3 - "$src" <<'PY'
@@ -60,6 +61,14 @@ open('nolink.yaml', 'w').write(sph.replace('{link: link1,', '{link: nolink,', 1)
 sc = open(src + '/examples/scenarios/half_wall.yaml').read().replace('../scenes/', src + '/examples/scenes/')
 open('inside.yaml', 'w').write(sc.replace('  - start: [3.0, 1.2]', '  - start: [3.0, -1.1]'))
 open('forever.yaml', 'w').write(sc.replace('timeout_s: 120', 'timeout_s: 1e12'))
+head, people = sc.split('people:\n')
+person = '  - {start: [3.0, 1.2], route: [[-3.0, 1.2]]}\n'
+open('crowd.yaml', 'w').write(head + 'people:\n' + person * 2000)
+open('goals.yaml', 'w').write(sc.replace('person_goals: [[-3.0, 1.2], [3.0, 1.2]]',
+    'person_goals: [&g [-3.0, 1.2], ' + ', '.join(['*g'] * 299999) + ']'))
+open('wide3.yaml', 'w').write('name: wide3\ndimensions: 3\nsize: [40000, 40000, 4]\n'
+                              'voxel_size_m: 0.05\norigin_m: [-3.975, -2.375, 0.025]\n')
+open('widesc.yaml', 'w').write(sc.replace(src + '/examples/scenes/ihm_hall.yaml', 'wide3.yaml'))
 bomb = 'a: &a ["x","x","x","x","x","x","x","x","x"]\n'
 for i in range(1, 10):
     p, n = chr(96 + i), chr(97 + i)
@@ -99,6 +108,9 @@ row 'an output in a folder that does not exist' 'no/such/dir' -- \
 # Scenes, robots and parameter files.
 row 'a scene of 2^32 × 2^32 cells' 'more voxels than can be counted' -- \
   "$rhap" plan --scene huge.yaml --robot point --start 0.5,0.5 --goal 0.6,0.6 --time 5
+row 'a scene of 80000 × 80000 cells (each grid fits the memory limit, all of them do not)' \
+  'more than the memory limit' -- \
+  "$rhap" plan --scene wide.yaml --robot point --start 0.5,0.5 --goal 0.6,0.6 --time 5
 row 'a key given twice' 'name: appears twice' -- "$rhap" plan --scene twice.yaml --robot point
 row "a complex YAML key ('? [a, b]')" 'complex key' -- "$rhap" plan --scene complex.yaml --robot point
 row 'a YAML alias bomb' "unknown section 'a'" -- \
@@ -119,6 +131,14 @@ row 'a scenario person starting inside an obstacle' 'starts inside an obstacle' 
   "$rhap" sim --scenario inside.yaml --method rhap --seeds 1
 row 'a scenario timeout of 1e12 s' 'allowed: > 0 and <= 3600 s' -- \
   "$rhap" sim --scenario forever.yaml --method rhap --seeds 1
+row 'a scenario with 2000 people' 'people: 2000 people; allowed at most 64' -- \
+  "$rhap" sim --scenario crowd.yaml --method rhap --seeds 1
+row 'a scenario with 300000 (aliased) goals' 'person_goals: 300000 goals; allowed at most 256' -- \
+  "$rhap" sim --scenario goals.yaml --method rhap --seeds 1
+row 'a scenario on a scene of 40000 × 40000 × 4 voxels (each grid fits, all do not)' \
+  'more than the memory limit' -- "$rhap" sim --scenario widesc.yaml --method rhap --seeds 1 --jobs 1
+row '--max-memory-gib 0' 'it must lie in (0, 1048576\] GiB' -- \
+  "$rhap" --max-memory-gib 0 plan --scene "$scenes/point2d_boxes.yaml" --robot point
 row '--jobs -4' 'must be >= 0' -- "$rhap" sim --scenario half_wall --jobs -4 --seeds 1
 row '--detect-every 0 (before any run)' 'must be >= 1' -- \
   "$rhap" sim --scenario half_wall --sensing rgbd --detect-every 0 --seeds 1

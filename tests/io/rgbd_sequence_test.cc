@@ -46,6 +46,8 @@ TEST(RgbdSequence, ReadsBackWhatWasWritten) {
   w.add(small_frame(0.0), q);
   w.add(small_frame(0.1), q);
   EXPECT_EQ(w.frames(), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/frames.csv"));  // it appears on close()
+  w.close();
   const RgbdSequenceReader r(dir);
   ASSERT_EQ(r.size(), 2);
   EXPECT_DOUBLE_EQ(r.time_s(1), 0.1);

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "rhap/core/error.h"
+#include "rhap/io/output_files.h"
 #include "rhap/io/yaml_util.h"
 
 namespace rhap::io {
@@ -285,28 +286,34 @@ void write_csv_tracks(const std::string& path, const Dataset& dataset) {
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
     return a.t < b.t || (a.t == b.t && a.id < b.id);
   });
-  std::ofstream out(path);
-  check(out.good(), path, "cannot open for writing");
-  out << "t_s,id,x_m,y_m\n";
-  char buf[96];
-  for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.4f,%d,%.4f,%.4f\n", r.t, r.id, r.p.x(), r.p.y());
-    out << buf;
-  }
-  check(out.good(), path, "write failed");
+  write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    check(out.good(), path, "cannot open for writing");
+    out << "t_s,id,x_m,y_m\n";
+    char buf[96];
+    for (const Row& r : rows) {
+      std::snprintf(buf, sizeof buf, "%.4f,%d,%.4f,%.4f\n", r.t, r.id, r.p.x(), r.p.y());
+      out << buf;
+    }
+    out.close();
+    check(out.good(), path, "write failed");
+  });
 }
 
 void write_points(const std::string& path, const std::vector<Vec2>& points,
                   const std::string& comment) {
-  std::ofstream out(path);
-  check(out.good(), path, "cannot open for writing");
-  if (!comment.empty()) out << "# " << comment << "\n";
-  char buf[64];
-  for (const Vec2& p : points) {
-    std::snprintf(buf, sizeof buf, "%.4f %.4f\n", p.x(), p.y());
-    out << buf;
-  }
-  check(out.good(), path, "write failed");
+  write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    check(out.good(), path, "cannot open for writing");
+    if (!comment.empty()) out << "# " << comment << "\n";
+    char buf[64];
+    for (const Vec2& p : points) {
+      std::snprintf(buf, sizeof buf, "%.4f %.4f\n", p.x(), p.y());
+      out << buf;
+    }
+    out.close();
+    check(out.good(), path, "write failed");
+  });
 }
 
 std::vector<Vec2> read_points(const std::string& path) {

@@ -9,6 +9,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/core/memory_limit.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::io {
 namespace {
@@ -162,11 +163,16 @@ void write_png(const std::string& path, const cv::Mat& image) {
     throw Error(path + ": a PNG is written from 8-bit images of 1, 3 or 4 channels or 16-bit " +
                 "single-channel ones; this one has OpenCV depth " + std::to_string(image.depth()) +
                 " and " + std::to_string(image.channels()) + " channels");
-  std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
-  check(file != nullptr, path, "cannot write the PNG (does the folder exist and is it writable?)");
-  const std::string error = encode(file.get(), image, colour_type, bit_depth);
-  check(error.empty(), path, "cannot write the PNG: " + error);
-  check(std::fflush(file.get()) == 0, path, "cannot write the PNG (disk full?)");
+  // Written under a temporary name and renamed: a failed write leaves no truncated file.
+  write_file_atomically(path, [&](const std::string& temp) {
+    std::unique_ptr<FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
+    check(file != nullptr, path,
+          "cannot write the PNG (does the folder exist and is it writable?)");
+    const std::string error = encode(file.get(), image, colour_type, bit_depth);
+    check(error.empty(), path, "cannot write the PNG: " + error);
+    check(std::fflush(file.get()) == 0, path, "cannot write the PNG (disk full?)");
+    check(std::fclose(file.release()) == 0, path, "cannot write the PNG (disk full?)");
+  });
 }
 
 }  // namespace rhap::io

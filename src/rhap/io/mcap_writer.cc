@@ -3,9 +3,13 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
 #include <limits>
 
 #include "rhap/core/error.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::io {
 namespace {
@@ -73,7 +77,12 @@ void McapWriterParams::validate() const {
 McapWriter::McapWriter(const std::string& path, McapWriterParams params)
     : path_(path), params_(std::move(params)) {
   params_.validate();
-  out_.open(path, std::ios::binary | std::ios::trunc);
+  uncaught_ = std::uncaught_exceptions();
+  {
+    OutputFiles probe;  // checks the folder and picks the temporary name
+    temp_path_ = probe.add(path);
+  }
+  out_.open(temp_path_, std::ios::binary | std::ios::trunc);
   check(out_.good(), path, "cannot open for writing");
   emit(kMagic);
   Bytes header;
@@ -83,6 +92,12 @@ McapWriter::McapWriter(const std::string& path, McapWriterParams params)
 
 McapWriter::~McapWriter() {
   if (closed_) return;
+  if (std::uncaught_exceptions() > uncaught_) {  // a failed run: no file
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+    return;
+  }
   try {
     close();
   } catch (...) {  // a destructor must not throw; callers who care call close()
@@ -243,6 +258,17 @@ uint64_t McapWriter::write_summary() {
 void McapWriter::close() {
   check_open("close");
   closed_ = true;  // also when a write below fails: the file is not written twice
+  try {
+    finish();
+  } catch (...) {  // a failed close leaves no file
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(temp_path_, ec);
+    throw;
+  }
+}
+
+void McapWriter::finish() {
   flush_chunk();
   Bytes data_end;
   data_end.u32(data_crc_.value());  // every byte from the leading magic to here
@@ -260,7 +286,15 @@ void McapWriter::close() {
   emit(crc.s);
   emit(kMagic);
   out_.close();
-  check(!out_.fail(), path_, "write failed (closing the file)");
+  std::error_code ec;
+  if (out_.fail()) {
+    std::filesystem::remove(temp_path_, ec);
+    throw Error(path_ + ": write failed (closing the file)");
+  }
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    std::filesystem::remove(temp_path_, ec);
+    throw Error(path_ + ": cannot rename the written file into place");
+  }
 }
 
 }  // namespace rhap::io

@@ -44,9 +44,11 @@ struct McapWriterParams {
 // write, naming the file.
 class McapWriter {
  public:
-  // Creates (truncates) `path` and writes the magic and the Header.
+  // Writes the magic and the Header to a temporary file beside `path`; close() renames it onto
+  // `path`, so a failed or interrupted run leaves no truncated file (an existing one stays).
   explicit McapWriter(const std::string& path, McapWriterParams params = {});
-  // Closes a file not closed yet (errors are lost then: call close()).
+  // Closes a file not closed yet (errors are lost then: call close()); while an exception
+  // unwinds the stack the file is dropped instead: a failed run leaves no file.
   ~McapWriter();
   McapWriter(const McapWriter&) = delete;
   McapWriter& operator=(const McapWriter&) = delete;
@@ -77,9 +79,12 @@ class McapWriter {
   void emit(std::string_view bytes);
   void emit_record(uint8_t opcode, std::string_view content);
   void flush_chunk();
+  void finish();             // close() but for the checks and the clean-up
   uint64_t write_summary();  // returns the summary offset section's file offset
 
   std::string path_;
+  std::string temp_path_;  // written here, renamed onto path_ by close()
+  int uncaught_ = 0;       // std::uncaught_exceptions() at construction
   McapWriterParams params_;
   std::ofstream out_;
   uint64_t offset_ = 0;  // bytes written so far

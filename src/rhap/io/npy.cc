@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "rhap/core/memory_limit.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::io {
 
@@ -363,13 +364,6 @@ void write_npy(const std::string& path, const NpyArray& array) {
                 array.dtype + " needs " + std::to_string(expected) + " bytes but the array holds " +
                 std::to_string(array.bytes.size()));
   }
-  const fs::path p(path);
-  const fs::path dir = p.parent_path();
-  std::error_code ec;
-  if (!dir.empty() && !fs::is_directory(dir, ec)) {
-    throw Error(path + ": cannot write: directory " + dir.string() + " does not exist");
-  }
-
   std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (";
   for (size_t a = 0; a < array.shape.size(); ++a) {
     header += std::to_string(array.shape[a]);
@@ -391,22 +385,25 @@ void write_npy(const std::string& path, const NpyArray& array) {
   header.append(padded - total, ' ');
   header += '\n';
 
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path + ": cannot open the file for writing");
-  unsigned char pre[12];
-  std::memcpy(pre, kMagic, kMagicBytes);
-  pre[6] = static_cast<unsigned char>(major);
-  pre[7] = 0;
-  const uint64_t len = header.size();
-  for (size_t i = 0; i < prefix - 8; ++i) pre[8 + i] = static_cast<unsigned char>(len >> (8 * i));
-  out.write(reinterpret_cast<const char*>(pre), static_cast<std::streamsize>(prefix));
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  if (!array.bytes.empty()) {
-    out.write(reinterpret_cast<const char*>(array.bytes.data()),
-              static_cast<std::streamsize>(array.bytes.size()));
-  }
-  out.close();
-  if (!out) throw Error(path + ": write failed (disk full or no permission?)");
+  // Written under a temporary name and renamed: an interrupted write leaves no truncated file.
+  write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot open the file for writing");
+    unsigned char pre[12];
+    std::memcpy(pre, kMagic, kMagicBytes);
+    pre[6] = static_cast<unsigned char>(major);
+    pre[7] = 0;
+    const uint64_t len = header.size();
+    for (size_t i = 0; i < prefix - 8; ++i) pre[8 + i] = static_cast<unsigned char>(len >> (8 * i));
+    out.write(reinterpret_cast<const char*>(pre), static_cast<std::streamsize>(prefix));
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    if (!array.bytes.empty()) {
+      out.write(reinterpret_cast<const char*>(array.bytes.data()),
+                static_cast<std::streamsize>(array.bytes.size()));
+    }
+    out.close();
+    if (!out) throw Error(path + ": write failed (disk full or no permission?)");
+  });
 }
 
 namespace detail {

@@ -7,6 +7,7 @@
 
 #include "rhap/core/error.h"
 #include "rhap/io/image_codec.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::io {
 namespace {
@@ -46,9 +47,38 @@ RgbdSequenceWriter::RgbdSequenceWriter(const std::string& folder) : folder_(fold
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
   check(std::filesystem::is_directory(folder_), folder_, "cannot create the folder");
-  index_.open(folder_ + "/frames.csv");
+  uncaught_ = std::uncaught_exceptions();
+  index_temp_ = temporary_prefix(folder_ + "/frames.csv") + "0";
+  index_.open(index_temp_);
   check(index_.good(), folder_ + "/frames.csv", "cannot open for writing");
   index_ << kHeader << "\n";
+}
+
+RgbdSequenceWriter::~RgbdSequenceWriter() {
+  if (closed_) return;
+  if (std::uncaught_exceptions() == uncaught_) {
+    try {
+      close();
+      return;
+    } catch (...) {  // a destructor must not throw; callers who care call close()
+    }
+  }
+  index_.close();
+  std::error_code ec;
+  std::filesystem::remove(index_temp_, ec);
+  for (const std::string& image : images_) std::filesystem::remove(image, ec);
+}
+
+void RgbdSequenceWriter::close() {
+  check(!closed_, folder_, "sequence closed twice");
+  closed_ = true;
+  const std::string path = folder_ + "/frames.csv";
+  index_.close();
+  std::error_code ec;
+  if (index_.fail() || std::rename(index_temp_.c_str(), path.c_str()) != 0) {
+    std::filesystem::remove(index_temp_, ec);
+    throw Error(path + ": write failed");
+  }
 }
 
 void RgbdSequenceWriter::add(const perception::RgbdFrame& f, const VecX& robot_q) {
@@ -63,7 +93,9 @@ void RgbdSequenceWriter::add(const perception::RgbdFrame& f, const VecX& robot_q
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u)
       for (int c = 0; c < 3; ++c) bgr.at<cv::Vec3b>(v, u)[2 - c] = f.rgb.at(u, v, c);
-  write_png(folder_ + "/" + rgb, bgr);
+  check(!closed_, where, "added after close()");
+  images_.push_back(folder_ + "/" + rgb);
+  write_png(images_.back(), bgr);
   cv::Mat mm(h, w, CV_16UC1);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
@@ -71,14 +103,16 @@ void RgbdSequenceWriter::add(const perception::RgbdFrame& f, const VecX& robot_q
       const double r = std::isfinite(d) && d > 0 ? std::round(d * 1000.0) : 0.0;
       mm.at<uint16_t>(v, u) = r <= 65535.0 ? static_cast<uint16_t>(r) : 0;
     }
-  write_png(folder_ + "/" + depth, mm);
+  images_.push_back(folder_ + "/" + depth);
+  write_png(images_.back(), mm);
   std::string labels;
   if (!f.truth_instances.empty()) {
     labels = std::string(name) + "_labels.png";
     cv::Mat l(h, w, CV_16UC1);
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) l.at<uint16_t>(v, u) = f.truth_instances.at(u, v);
-    write_png(folder_ + "/" + labels, l);
+    images_.push_back(folder_ + "/" + labels);
+    write_png(images_.back(), l);
   }
   const perception::PinholeIntrinsics& k = f.intrinsics;
   const Eigen::Quaterniond rot(f.map_T_camera->rotation());

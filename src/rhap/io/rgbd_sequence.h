@@ -24,8 +24,17 @@ struct RgbdRecord {
 
 class RgbdSequenceWriter {
  public:
-  // Creates the folder when needed; throws rhap::Error when it cannot be written.
+  // Creates the folder when needed; throws rhap::Error when it cannot be written. frames.csv
+  // is written under a temporary name and appears on close(), so a folder without frames.csv is
+  // not a sequence; a writer destroyed while an exception unwinds the stack removes the images
+  // it wrote and the temporary index: a failed run leaves no partial sequence.
   explicit RgbdSequenceWriter(const std::string& folder);
+  // close() when not closed; see above when an exception unwinds.
+  ~RgbdSequenceWriter();
+  RgbdSequenceWriter(const RgbdSequenceWriter&) = delete;
+  RgbdSequenceWriter& operator=(const RgbdSequenceWriter&) = delete;
+  // Writes frames.csv into place (rhap::Error when that fails).
+  void close();
   // Appends a frame (which must validate() and have a pose); depth is rounded to millimetres,
   // returns beyond 65.535 m and none at all are written as 0.
   void add(const perception::RgbdFrame& frame, const VecX& robot_q = {});
@@ -34,8 +43,12 @@ class RgbdSequenceWriter {
 
  private:
   std::string folder_;
+  std::string index_temp_;           // frames.csv while it is written
+  std::vector<std::string> images_;  // written so far
   std::ofstream index_;
   int count_ = 0;
+  int uncaught_ = 0;  // std::uncaught_exceptions() at construction
+  bool closed_ = false;
 };
 
 class RgbdSequenceReader {

@@ -451,11 +451,6 @@ void write_pgm(const std::string& path, const GrayImage& image) {
                 std::to_string(image.height) + " pixels with " +
                 std::to_string(image.samples.size()) + " samples");
   }
-  const fs::path dir = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!dir.empty() && !fs::is_directory(dir, ec)) {
-    throw Error(path + ": cannot write: directory " + dir.string() + " does not exist");
-  }
   std::string raster(image.samples.size(), '\0');
   for (size_t i = 0; i < image.samples.size(); ++i) {
     if (image.samples[i] > 255) {
@@ -464,12 +459,14 @@ void write_pgm(const std::string& path, const GrayImage& image) {
     }
     raster[i] = static_cast<char>(image.samples[i]);
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path + ": cannot open the file for writing");
-  out << "P5\n# written by rhap\n" << image.width << " " << image.height << "\n255\n";
-  out.write(raster.data(), static_cast<std::streamsize>(raster.size()));
-  out.close();
-  if (!out) throw Error(path + ": write failed (disk full or no permission?)");
+  write_file_atomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path + ": cannot open the file for writing");
+    out << "P5\n# written by rhap\n" << image.width << " " << image.height << "\n255\n";
+    out.write(raster.data(), static_cast<std::streamsize>(raster.size()));
+    out.close();
+    if (!out) throw Error(path + ": write failed (disk full or no permission?)");
+  });
 }
 
 RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options) {
@@ -482,6 +479,14 @@ RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options) 
 }
 
 void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occupancy,
+                   const grid::Grid2<uint8_t>* unknown_mask) {
+  OutputFiles out;
+  write_ros_map(out, yaml_path, occupancy, unknown_mask);
+  out.commit();
+}
+
+void write_ros_map(OutputFiles& files, const std::string& yaml_path,
+                   const grid::OccupancyGrid2& occupancy,
                    const grid::Grid2<uint8_t>* unknown_mask) {
   const auto& g = occupancy.geometry();
   if (occupancy.empty()) throw Error(yaml_path + ": cannot write an empty occupancy grid");
@@ -496,10 +501,7 @@ void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occ
   }
   const fs::path yp(yaml_path);
   const fs::path dir = yp.parent_path();
-  std::error_code ec;
-  if (!dir.empty() && !fs::is_directory(dir, ec)) {
-    throw Error(yaml_path + ": cannot write: directory " + dir.string() + " does not exist");
-  }
+  const std::string yaml_temp = files.add(yaml_path);
   const std::string image_name = yp.stem().string() + ".pgm";
   const std::string image_path = (dir / image_name).string();
 
@@ -516,7 +518,7 @@ void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occ
       img.samples[static_cast<size_t>(r * img.width + c)] = v;
     }
   }
-  write_pgm(image_path, img);
+  files.write(image_path, [&](const std::string& temp) { write_pgm(temp, img); });
 
   std::string quoted = "'";
   for (char ch : image_name) {
@@ -525,7 +527,7 @@ void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occ
   }
   quoted += "'";
   const Vec2 corner = g.origin_m - Vec2::Constant(0.5 * res);
-  std::ofstream out(yaml_path, std::ios::trunc);
+  std::ofstream out(yaml_temp, std::ios::trunc);
   if (!out) throw Error(yaml_path + ": cannot open the file for writing");
   out << "image: " << quoted << "\n"
       << "resolution: " << format_exact(res) << "\n"

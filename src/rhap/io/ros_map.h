@@ -12,6 +12,7 @@
 
 #include "rhap/core/types.h"
 #include "rhap/grid/grid.h"
+#include "rhap/io/output_files.h"
 
 namespace rhap::io {
 
@@ -47,8 +48,12 @@ RosMap read_ros_map(const std::string& yaml_path, const RosMapOptions& options =
 // 254 = free, 205 = unknown where `unknown_mask` (same geometry) is non-zero. The image is
 // "<yaml stem>.pgm" in the YAML's folder; origin = origin_m − resolution/2, yaw 0, negate 0,
 // thresholds 0.65 / 0.196. The grid's voxel must be square. Throws rhap::Error naming the path when
-// its directory does not exist or a file cannot be written.
+// its directory does not exist or a file cannot be written; a failed write leaves neither file.
 void write_ros_map(const std::string& yaml_path, const grid::OccupancyGrid2& occupancy,
+                   const grid::Grid2<uint8_t>* unknown_mask = nullptr);
+// The same, as two more files of a set of outputs (the files appear on files.commit()).
+void write_ros_map(OutputFiles& files, const std::string& yaml_path,
+                   const grid::OccupancyGrid2& occupancy,
                    const grid::Grid2<uint8_t>* unknown_mask = nullptr);
 
 // A grey image as read from disk: row 0 is the top row; samples in row-major order.

@@ -10,10 +10,17 @@
 namespace rhap::io {
 namespace {
 
-std::vector<Vec2> points(const YAML::Node& list, const YamlReader& r, const std::string& key) {
+// At most `max` points (what sim::ScenarioBounds allows), counted before any is read: reading a
+// YAML list costs time quadratic in its length, so a list of 300000 (aliased) goals would not end.
+std::vector<Vec2> points(const YAML::Node& list, const YamlReader& r, const std::string& key,
+                         size_t max, const char* what) {
   std::vector<Vec2> out;
   if (!list || !list.IsSequence() || list.size() == 0)
     r.fail(key, "expected a non-empty list of [x, y]");
+  if (list.size() > max)
+    r.fail(key, std::to_string(list.size()) + " " + what + "; allowed at most " +
+                    std::to_string(max) +
+                    " (each planning cycle predicts every person towards every goal)");
   for (size_t i = 0; i < list.size(); ++i) {
     const YAML::Node item = list[i];
     if (!item.IsSequence() || item.size() != 2)
@@ -69,10 +76,15 @@ Scenario read_scenario(const std::string& path) {
   // A run is simulated step by step (20 Hz): an hour is the most a scenario may ask for.
   if (!(s.timeout_s > 0 && s.timeout_s <= 3600))
     r.fail("timeout_s", "is " + format_number(s.timeout_s) + "; allowed: > 0 and <= 3600 s");
-  if (root["person_goals"]) s.person_goals_m = points(root["person_goals"], r, "person_goals");
+  if (root["person_goals"])
+    s.person_goals_m = points(root["person_goals"], r, "person_goals", 256, "goals");
   const YAML::Node people = root["people"];
   if (people) {
     if (!people.IsSequence()) r.fail("people", "expected a list");
+    if (people.size() > 64)  // sim::ScenarioBounds; counted before any is read
+      r.fail("people", std::to_string(people.size()) +
+                           " people; allowed at most 64 (each planning cycle predicts every "
+                           "person towards every goal)");
     for (size_t i = 0; i < people.size(); ++i) {
       const YamlReader c = r.child("people[" + std::to_string(i) + "]");
       const YAML::Node n = people[i];
@@ -80,7 +92,7 @@ Scenario read_scenario(const std::string& path) {
           n, {"start", "route", "start_delay_s", "speed_mps", "start_jitter_m", "choose_one"});
       ScenarioPerson p;
       p.start_m = c.fixed<2>(n, "start");
-      p.route_m = points(n["route"], c, "route");
+      p.route_m = points(n["route"], c, "route", 1024, "route points");
       if (n["start_delay_s"]) p.start_delay_s = c.fixed<2>(n, "start_delay_s");
       if (n["speed_mps"]) p.speed_mps = c.fixed<2>(n, "speed_mps");
       p.start_jitter_m = c.number_or(n, "start_jitter_m", 0.0);

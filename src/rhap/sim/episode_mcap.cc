@@ -272,8 +272,8 @@ std::string sim_mcap_path(const std::string& path, const EpisodeResult& run, boo
 std::vector<std::string> write_sim_mcap(const std::string& path,
                                         const std::vector<io::Scenario>& scenarios,
                                         const std::vector<EpisodeResult>& runs,
-                                        const nlohmann::json& summary,
-                                        const SimMcapParams& params) {
+                                        const nlohmann::json& summary, const SimMcapParams& params,
+                                        io::OutputFiles* files) {
   params.validate();
   std::map<std::string, const io::Scenario*> by_name;
   for (const io::Scenario& sc : scenarios) by_name[sc.name] = &sc;
@@ -287,7 +287,14 @@ std::vector<std::string> write_sim_mcap(const std::string& path,
     if (floor == floors.end())
       floor = floors.emplace(run.scenario, floor_field(*sc->second, params.field_cell_m)).first;
     written.push_back(sim_mcap_path(path, run, runs.size() == 1));
-    write_run(written.back(), *sc->second, run, floor->second, summary, params);
+    const auto write = [&](const std::string& to) {
+      write_run(to, *sc->second, run, floor->second, summary, params);
+    };
+    if (files != nullptr) {
+      files->write(written.back(), write);
+    } else {
+      write(written.back());
+    }
   }
   return written;
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rhap/io/mcap_writer.h"
+#include "rhap/io/output_files.h"
 #include "rhap/io/scenario.h"
 #include "rhap/sim/episode.h"
 
@@ -49,11 +50,13 @@ std::string sim_mcap_path(const std::string& path, const EpisodeResult& run, boo
 // Writes one MCAP file per run (sim_mcap_path) and returns their paths. `scenarios` must hold
 // each run's scenario (by name); `summary` (e.g. rhap sim's JSON) goes into every file's
 // /metrics unless null. Throws rhap::Error naming the file on a write failure or a run whose
-// scenario is missing.
+// scenario is missing. With `files` the runs are written as files of that set (they appear on
+// files->commit()).
 std::vector<std::string> write_sim_mcap(const std::string& path,
                                         const std::vector<io::Scenario>& scenarios,
                                         const std::vector<EpisodeResult>& runs,
                                         const nlohmann::json& summary,
-                                        const SimMcapParams& params = {});
+                                        const SimMcapParams& params = {},
+                                        io::OutputFiles* files = nullptr);
 
 }  // namespace rhap::sim

@@ -11,6 +11,7 @@
 #include "rhap/core/error.h"
 #include "rhap/core/parallel.h"
 #include "rhap/core/timer.h"
+#include "rhap/sim/scenario_bounds.h"
 
 namespace rhap::sim {
 
@@ -50,6 +51,13 @@ void ExperimentParams::validate() const {
   check(seeds >= 1, where, "seeds must be >= 1");
   check(jobs >= 0, where, "jobs must be >= 0 (0 = all cores)");
   episode.validate();
+  // People, goals and the memory of the runs held at once, before any run starts.
+  const bool rgbd = std::count(sensings.begin(), sensings.end(), Sensing::kRgbd) > 0;
+  const size_t tasks =
+      scenarios.size() * modes.size() * sensings.size() * static_cast<size_t>(seeds);
+  const size_t workers = static_cast<size_t>(std::max(1, jobs > 0 ? jobs : num_threads()));
+  for (const io::Scenario& sc : scenarios)
+    check_scenario_bounds(sc, rgbd, static_cast<int>(std::min(workers, tasks)));
   if (!record_frames_dir.empty())
     check(std::count(sensings.begin(), sensings.end(), Sensing::kRgbd) == 1 &&
               scenarios.size() == 1 && modes.size() == 1 && seeds == 1,
