@@ -22,6 +22,8 @@ Command add_bench_predict(CLI::App& root);
 Command add_bench_perceive(CLI::App& root);
 // Adds `cycle` under `bench` (same rules as add_bench_predict).
 Command add_bench_cycle(CLI::App& root);
+// Adds `soak` under `bench` (same rules as add_bench_predict).
+Command add_bench_soak(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_plan(CLI::App& root);
 Command add_predict(CLI::App& root);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   const rhap::cli::Command bench = rhap::cli::add_bench(root);
   std::vector<rhap::cli::Command> commands = {
       rhap::cli::add_bench_cycle(root),
+      rhap::cli::add_bench_soak(root),
       rhap::cli::add_bench_perceive(root),
       rhap::cli::add_bench_predict(root),
       rhap::cli::add_demo(root),

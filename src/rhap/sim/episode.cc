@@ -1,8 +1,10 @@
 #include "rhap/sim/episode.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <utility>
@@ -19,6 +21,7 @@
 #include "rhap/robot/mobile_manipulator.h"
 #include "rhap/sim/perception_eval.h"
 #include "rhap/sim/rgbd_renderer.h"
+#include "rhap/sim/soak.h"
 #include "rhap/sim/social_metrics.h"
 #include "rhap/sim/walkers.h"
 
@@ -621,6 +624,232 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
     m.perception_median_ms = median(camera->perception_ms);
   if (camera && !camera->map_ms.empty()) m.map_median_ms = median(camera->map_ms);
   return result;
+}
+
+// ---- The soak run (soak.h): the closed loop above, goal to goal without end. ----
+
+void SoakParams::validate() const {
+  const std::string where = "SoakParams";
+  check(std::isfinite(minutes) && minutes > 0.0 && minutes <= 24.0 * 60.0, where,
+        "minutes = " + format_number(minutes) + " must lie in (0, 1440]");
+  check(people >= 0 && people <= 64, where,
+        "people = " + std::to_string(people) + " must lie in [0, 64]");
+  check(max_exceptions >= 0, where, "max_exceptions must be >= 0");
+  if (!person_goals_m.empty())
+    check(person_goals_m.size() >= static_cast<size_t>(people), where,
+          std::to_string(person_goals_m.size()) + " goals for " + std::to_string(people) +
+              " people: each person starts at a goal of its own");
+}
+
+std::vector<Vec2> soak_goals() {
+  return {{-3.0, 1.6}, {3.0, 1.6},  {-3.0, -1.6}, {3.0, -1.6},
+          {0.0, 1.6},  {0.0, -1.6}, {-1.2, 0.7},  {1.2, -0.7}};
+}
+
+uint64_t resident_memory_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  uint64_t pages_total = 0, pages_resident = 0;
+  if (!(statm >> pages_total >> pages_resident)) return 0;
+  return pages_resident * static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+SoakReport run_soak(const io::Scenario& sc, const SoakParams& params, const EpisodeParams& ep,
+                    const std::function<void(const SoakMinute&)>& progress) {
+  params.validate();
+  ep.validate();
+  SoakReport report;
+  report.rss_start_bytes = resident_memory_bytes();
+  Stopwatch wall;
+  std::mt19937_64 rng(params.seed * 7919 + 17);
+  const std::vector<Vec2> goals =
+      params.person_goals_m.empty() ? soak_goals() : params.person_goals_m;
+  check(goals.size() >= static_cast<size_t>(params.people), sc.file,
+        "the soak run needs a goal per person to start at");
+
+  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
+  auto static_field = std::make_shared<distance::GridDistanceField3>(
+      distance::GridDistanceField3::from_occupancy(occ));
+  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
+  auto floor_field =
+      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
+  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  check_start_free(sc, *robot, *static_field);
+
+  // People: each starts at its own goal and walks to random other goals forever.
+  std::unique_ptr<WalkerWorld> walkers;
+  if (params.people > 0) {
+    try {
+      WalkerParams wp;
+      wp.robot_response = ep.people;
+      wp.yield_distance_m = ep.yield_distance_m;
+      from_tree(ep.config.walkers, &wp, ep.config.source + ": walkers");
+      walkers = std::make_unique<WalkerWorld>(floor_sdf, goals, wp, params.seed);
+      for (int i = 0; i < params.people; ++i) {
+        WalkerSpec spec;
+        spec.id = i + 1;
+        spec.start_m = goals[static_cast<size_t>(i)];
+        walkers->add(spec);  // route empty: random goals forever
+      }
+    } catch (const Error& e) {
+      throw Error(sc.file + ": soak people: " + e.what());
+    }
+  }
+
+  const pipeline::PipelineParams pp = pipeline_params(params.mode, ep);
+  pipeline::PredictivePlanner pipe(robot, static_field, floor_field, goals, pp);
+  // The robot's two ends: start → goal, then back, and so on.
+  io::Scenario ends[2] = {sc, sc};
+  ends[1].goal_q = sc.start_q;
+  ends[1].start_q = sc.goal_q;
+  int leg = 0;
+  const auto aim = [&](int which) {
+    try {
+      pipe.set_goal(ends[which].goal_q);
+    } catch (const Error& e) {
+      throw Error(sc.file + ": goal: " + e.what());
+    }
+    pipe.set_base_path_guess(base_path_guess(ends[which], floor_sdf));
+  };
+  aim(leg);
+
+  const bool rgbd = ep.sensing == Sensing::kRgbd;
+  EpisodeParams camera_ep = ep;
+  camera_ep.record_frames_dir.clear();
+  std::unique_ptr<RgbdSensing> camera;
+  if (rgbd) camera = std::make_unique<RgbdSensing>(sc, camera_ep, occ);
+
+  VecX q = sc.start_q, v = VecX::Zero(8);
+  const double check_period = 1.0 / (sc.whole_body ? ep.whole_body_check_hz : ep.base_check_hz);
+  double next_check = 0.0;
+  PositionSensing positions(ep, rng);
+  const double walker_radius_m = WalkerParams{}.radius_m;
+  std::vector<Vec3> centres;
+  bool in_contact = false;
+  EpisodeMetrics m;  // what the camera and the contacts count into
+  const double total_s = params.minutes * 60.0;
+  const int64_t steps = static_cast<int64_t>(std::ceil(total_s / ep.control_dt_s));
+  SoakMinute minute;
+  minute.minute = 1;
+  std::vector<double> cycle_ms, frame_ms;
+  int arrivals_before = 0;
+  bool middle_taken = false;
+  const auto close_minute = [&](double t) {
+    minute.simulated_s = t;
+    minute.cycles = static_cast<int>(cycle_ms.size());
+    if (!cycle_ms.empty()) {
+      minute.cycle_median_ms = median(cycle_ms);
+      minute.cycle_p99_ms = quantile(cycle_ms, 0.99);
+      minute.cycle_max_ms = *std::max_element(cycle_ms.begin(), cycle_ms.end());
+    }
+    if (!frame_ms.empty()) minute.frame_median_ms = median(frame_ms);
+    minute.rss_bytes = resident_memory_bytes();
+    int arrivals = 0;
+    if (walkers)
+      for (const WalkerState& w : walkers->walkers()) arrivals += w.goals_reached;
+    minute.person_arrivals = arrivals - arrivals_before;
+    arrivals_before = arrivals;
+    report.cycles += minute.cycles;
+    report.nan += minute.nan;
+    report.exceptions += minute.exceptions;
+    report.stops += minute.stops;
+    report.robot_arrivals += minute.robot_arrivals;
+    report.person_arrivals += minute.person_arrivals;
+    report.minutes.push_back(minute);
+    if (progress) progress(minute);
+    const int next = minute.minute + 1;
+    minute = SoakMinute{};
+    minute.minute = next;
+    cycle_ms.clear();
+    frame_ms.clear();
+  };
+  const auto finite = [](const VecX& x) { return x.allFinite(); };
+
+  for (int64_t step = 0; step <= steps; ++step) {
+    const double t = static_cast<double>(step) * ep.control_dt_s;
+    if (!middle_taken && t >= 0.5 * total_s) {
+      report.rss_middle_bytes = resident_memory_bytes();
+      middle_taken = true;
+    }
+    std::vector<Vec2> people, people_v;
+    std::vector<std::pair<int, Vec2>> seen_now;
+    if (walkers)
+      for (const WalkerState& w : walkers->walkers())
+        if (w.present()) {
+          people.push_back(w.position_m);
+          people_v.push_back(w.velocity_mps);
+          seen_now.push_back({w.id, w.position_m});
+        }
+    positions.add(t, std::move(seen_now));
+    bool held = false;  // an exception this step: the robot holds still
+    try {
+      if (rgbd) {
+        if (t >= camera->next_frame_s - 1e-9) {
+          Stopwatch sw;
+          camera->frame(t, q, walkers.get(), ep, params.seed, occ, *static_field, pipe, m);
+          frame_ms.push_back(sw.elapsed_ms());
+          ++report.camera_frames;
+        }
+      } else if (walkers) {
+        pipe.observe(positions.observe(t));
+      }
+      if (t >= next_check - 1e-9) {
+        next_check += check_period;
+        Stopwatch sw;
+        const pipeline::CycleReport r = pipe.cycle(t, q, v);
+        cycle_ms.push_back(sw.elapsed_ms());
+        if (r.plan.action == planning::CycleAction::kStopped) ++minute.stops;
+        if (pipe.planner().has_trajectory()) {
+          const planning::Trajectory& tr = pipe.planner().trajectory();
+          bool ok = true;
+          for (int k = 0; k < tr.size() && ok; ++k) ok = finite(tr.states[k]);
+          if (!ok) ++minute.nan;
+        }
+        for (const auto& person : r.predictions.people)
+          for (const Vec2& p : person.positions_m)
+            if (!p.allFinite()) {
+              ++minute.nan;
+              break;
+            }
+        if (r.plan.action == planning::CycleAction::kGoalReached) {
+          ++minute.robot_arrivals;
+          leg = 1 - leg;
+          aim(leg);
+        }
+      }
+    } catch (const std::exception&) {
+      ++minute.exceptions;
+      held = true;
+      if (minute.exceptions + report.exceptions > params.max_exceptions) throw;
+    }
+    double nearest_person = INFINITY;
+    const bool contact =
+        measure_contacts(*robot, *static_field, q, people, people_v, Vec2::Zero(), walker_radius_m,
+                         pp.composite.person.height_m, in_contact, m, &nearest_person, &centres);
+    if (contact && !in_contact) ++report.collisions;
+    in_contact = contact;
+
+    const double dt = ep.control_dt_s;
+    const VecX q_next = !held && pipe.planner().has_trajectory()
+                            ? track(pipe.planner().trajectory(), *robot, q, t, dt)
+                            : q;
+    if (!finite(q_next)) {
+      ++minute.nan;
+    } else {
+      v = gp::se2::body_velocity(q, q_next, dt);
+      q = q_next;
+    }
+    if (!finite(v)) {
+      ++minute.nan;
+      v = VecX::Zero(v.size());
+    }
+    if (walkers) walkers->step(dt, footprint(*robot, q, ep, &centres));
+    report.simulated_s = t;
+    if (t + 1e-9 >= 60.0 * minute.minute || step == steps) close_minute(t);
+  }
+  if (!middle_taken) report.rss_middle_bytes = resident_memory_bytes();
+  report.rss_end_bytes = resident_memory_bytes();
+  report.wall_s = wall.elapsed_ms() / 1000.0;
+  return report;
 }
 
 }  // namespace rhap::sim
