@@ -15,6 +15,7 @@ option(RHAP_BUILD_APPS "Build the rhap command-line tool" ON)
 option(RHAP_NATIVE "Optimise for this CPU (-march=native); off for portable binaries" OFF)
 option(RHAP_PYTHON "Build the rhap Python module (needs pybind11; skipped when missing)" ON)
 option(RHAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RHAP_FUZZ "Build only the libFuzzer harnesses of the file readers (needs clang)" OFF)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -32,6 +33,12 @@ if(RHAP_SANITIZE)
   target_compile_options(rhap_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                 -fno-sanitize-recover=undefined)
   target_link_options(rhap_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(RHAP_FUZZ)
+  # The readers' fuzz harnesses (tests/fuzz) and the library sources they need, nothing else.
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(src)

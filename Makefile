@@ -4,11 +4,14 @@
 #   make test   install missing Debian packages, build everything but the benchmarks, run the unit
 #               and integration tests
 # Other targets: cli (the library and the CLI only), build (also the tests, the driver and the dnn
-# models, docs/models.md), models, demo, test-asan (ASan+UBSan unit tests), install-check, bench
-# (builds the benchmarks too), format, clean.
+# models, docs/models.md), models, demo, test-asan (ASan+UBSan unit tests), fuzz (the file
+# readers under libFuzzer, FUZZ_S seconds each), install-check, bench (builds the benchmarks too),
+# format, clean.
 
 BUILD    ?= build
 ASAN     ?= build-asan
+FUZZ     ?= build-fuzz
+FUZZ_S   ?= 60
 JOBS     ?= $(shell nproc)
 PREFIX   ?= $(CURDIR)/$(BUILD)/install
 CMAKE_FLAGS ?=
@@ -22,7 +25,7 @@ DEB_PACKAGES = build-essential cmake pkg-config libeigen3-dev libomp-dev libopen
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 RHAP := $(BUILD)/bin/rhap
 
-.PHONY: all deps models configure cli build run demo test test-asan install-check bench format clean
+.PHONY: all deps models configure cli build run demo test test-asan fuzz install-check bench format clean
 
 all: build
 
@@ -91,13 +94,30 @@ demo: cli
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# ASan + UBSan over the unit tests (CI runs it after `make test`): the library and the unit-test
+# binary only (no CLI, benchmarks or Python module), at -O1 -g1 so that the second build stays
+# cheap. Any sanitizer report stops the run and fails it (-fno-sanitize-recover, halt_on_error).
+# Skipped, because under the sanitizers each takes minutes and `make test` runs them: the rendered
+# closed-loop and sequence evaluations (PerceptionEval.*, PerceivedWalkers.*, Episode.Rgbd*); the
+# renderer, segmenters, localizer and map they drive are tested here on their own.
+ASAN_FILTER = -PerceptionEval.*:PerceivedWalkers.*:Episode.Rgbd*
 test-asan: deps
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRHAP_SANITIZE=ON -DRHAP_BUILD_BENCH=OFF
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRHAP_SANITIZE=ON \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DRHAP_BUILD_BENCH=OFF \
+	  -DRHAP_BUILD_APPS=OFF -DRHAP_PYTHON=OFF
 	cmake --build $(ASAN) -j $(JOBS) --target rhap_tests
-	RHAP_MODEL_DIR=$(CURDIR)/$(BUILD)/models ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(ASAN)/tests/rhap_tests --gtest_brief=1 --gtest_filter='-PerceptionEval.*:PerceivedWalkers.*:Episode.Rgbd*'
-# (The rendered closed-loop and sequence evaluations run in `make test`; under the sanitizers
-# they would take minutes. The renderer, segmenters, localizer and map are checked here.)
+	RHAP_MODEL_DIR=$(CURDIR)/$(BUILD)/models ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(ASAN)/tests/rhap_tests --gtest_brief=1 --gtest_filter='$(ASAN_FILTER)'
+
+# libFuzzer over every file reader (tests/fuzz, docs/reliability.md): a clang build of the harnesses
+# and the library sources they need, then each harness FUZZ_S seconds on a copy of its seed corpus.
+# Fails when any harness found a crash, leak, hang (> 1 s), out-of-memory or undefined behaviour.
+fuzz:
+	$(MAKE) deps DEB_PACKAGES="$(DEB_PACKAGES) clang libclang-rt-14-dev"
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ) -DRHAP_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug
+	cmake --build $(FUZZ) -j $(JOBS)
+	tests/fuzz/run.sh $(FUZZ) $(FUZZ_S)
 
 # Installs the library and builds a consumer project against the exported rhap::rhap target.
 install-check: build
@@ -115,4 +135,4 @@ format:
 	clang-format -i $$(git ls-files '*.h' '*.cc')
 
 clean:
-	rm -rf $(BUILD) $(ASAN)
+	rm -rf $(BUILD) $(ASAN) $(FUZZ)

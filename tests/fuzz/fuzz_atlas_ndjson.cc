@@ -1,0 +1,9 @@
+// ATLAS / Trajnet++ ndjson tracks (io/datasets.h read_atlas_ndjson).
+#include "fuzz_support.h"
+#include "rhap/io/datasets.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = rhap::fuzz::write_file("a.ndjson", rhap::fuzz::text(data, size));
+  RHAP_FUZZ_EXPECT_ERRORS((void)rhap::io::read_atlas_ndjson(path, 0.4));
+  return 0;
+}
