@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs the reader fuzz harnesses: run.sh BUILD_DIR SECONDS [HARNESS...] (default: all of them).
 # Each runs SECONDS on a fresh copy of its seed corpus (tests/fuzz/corpus/<harness>; the committed
-# corpus never grows); an input taking more than 1 s or 2 GiB is a finding like a crash. Prints one
+# corpus never grows); an input taking more than 1 s of CPU time (the harnesses' own limit,
+# fuzz_support.h) or 2 GiB is a finding like a crash. libFuzzer's -timeout counts wall-clock time,
+# which a loaded machine or `nice -n 19` stretches: it is a backstop at FUZZ_WALL_TIMEOUT s (20). Prints one
 # row per harness (seconds, runs, coverage edges, findings) and exits 1 when anything was found;
 # the findings are kept in BUILD_DIR/fuzz/findings/<harness>/ and the logs in BUILD_DIR/fuzz/logs/.
 set -uo pipefail
@@ -24,7 +26,7 @@ for h in "${harnesses[@]}"; do
   cp "$src/corpus/$h"/* "$out/corpus/$h"/
   log=$out/logs/$h.log
   start=$(date +%s)
-  "$bin" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$bin" -max_total_time="$seconds" -timeout="${FUZZ_WALL_TIMEOUT:-20}" -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$out/findings/$h/" "$out/corpus/$h" > "$log" 2>&1
   rc=$?
   took=$(($(date +%s) - start))
@@ -35,7 +37,7 @@ for h in "${harnesses[@]}"; do
   printf '%-16s %8s %10s %6s %9s\n' "$h" "$took" "${runs:-?}" "${cov:-?}" "$n"
   if [ "$n" -ne 0 ]; then
     found=1
-    grep -m1 -E 'ERROR: |runtime error|terminate called|deadly signal|timeout after' "$log" | sed 's/^/  /'
+    grep -m1 -E 'ERROR: |ERROR:|runtime error|terminate called|deadly signal|timeout after' "$log" | sed 's/^/  /'
     find "$out/findings/$h" -type f | sed 's/^/  input: /'
   fi
 done

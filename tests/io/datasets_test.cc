@@ -186,5 +186,16 @@ TEST(AtlasConfig, RejectsUnknownKeys) {
   EXPECT_ERROR_HAS(read_atlas_dataset_config(path), "colour");
 }
 
+// Found by fuzzing: a missing section was an internal error (yaml-cpp's InvalidNode), not a
+// message naming it.
+TEST(AtlasConfig, AMissingSectionIsNamed) {
+  const std::string dataset = "dataset:\n  name: x\n  frequency: 2.5\n  annotation interval: 6\n";
+  EXPECT_ERROR_HAS(read_atlas_dataset_config(write_temp("nobench.yaml", dataset)),
+                   "nobench.yaml: benchmark: missing; expected a map of keys");
+  EXPECT_ERROR_HAS(
+      read_atlas_dataset_config(write_temp("nosetup.yaml", dataset + "benchmark: {}\n")),
+      "nosetup.yaml: benchmark.setup: missing; expected a map of keys");
+}
+
 }  // namespace
 }  // namespace rhap::io

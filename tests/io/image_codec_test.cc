@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include "rhap/core/error.h"
@@ -63,6 +66,24 @@ TEST(ImageCodec, BadFilesAndImagesAreRefusedNamingThem) {
   EXPECT_ERROR_HAS(read_png(temp("cut.png")), "cannot decode the PNG");
   EXPECT_ERROR_HAS(write_png(temp("float.png"), cv::Mat(3, 3, CV_32FC1, 0.0f)), "depth");
   EXPECT_ERROR_HAS(write_png("/nonexistent-dir/x.png", pattern(CV_8UC1)), "cannot write");
+}
+
+// Bytes the heap holds (glibc; 0 under the sanitizers, whose leak check covers this instead).
+size_t heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+// Found by fuzzing: an error inside the pixel data (here the file ends half-way through it)
+// leaked libpng's row pointers, 8 bytes per row.
+TEST(ImageCodec, AnErrorInThePixelDataLeaksNothing) {
+  const std::string path = temp("tall_cut.png");
+  write_png(path, cv::Mat(1 << 19, 1, CV_8UC1, cv::Scalar(7)));
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  EXPECT_ERROR_HAS(read_png(path), "cannot decode the PNG");
+  const size_t before = heap_bytes();
+  for (int i = 0; i < 8; ++i) EXPECT_THROW(read_png(path), Error);
+  EXPECT_LT(heap_bytes(), before + (8u << 20)) << "8 failed reads of 2^19 rows leaked";
 }
 
 }  // namespace

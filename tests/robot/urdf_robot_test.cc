@@ -173,6 +173,20 @@ TEST(UrdfRobot, UrdfErrorsNameTheFileAndTheProblem) {
     // urdfdom itself may refuse it; either way a clear error, never a hang.
     EXPECT_NE(std::string(e.what()).find("robot.urdf"), std::string::npos) << e.what();
   }
+  // Found by fuzzing: loops that urdfdom links before failing on something else (a missing
+  // link, no root link) are refused before urdfdom sees them, whose half-built model would leak.
+  expect_error(
+      "<robot name='x'><link name='a'/><link name='b'/>"
+      "<joint name='j1' type='fixed'><parent link='a'/><child link='b'/></joint>"
+      "<joint name='j2' type='fixed'><parent link='b'/><child link='b'/></joint>"
+      "<joint name='j3' type='fixed'><parent link='b'/><child link='nolink'/></joint></robot>",
+      "spheres: []\n",
+      {"robot.urdf", "link 'b' is reached a second time (through joint 'j2')", "kinematic loop"});
+  expect_error(
+      "<robot name='x'><link name='a'/><link name='b'/>"
+      "<joint name='j1' type='fixed'><parent link='a'/><child link='b'/></joint>"
+      "<joint name='j2' type='fixed'><parent link='b'/><child link='a'/></joint></robot>",
+      "spheres: []\n", {"robot.urdf", "kinematic loop"});
   try {
     UrdfRobot::load("/nonexistent/robot.urdf", example_path("hsr_like_spheres.yaml"));
     ADD_FAILURE() << "no error for a missing file";

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "rhap/core/error.h"
 #include "rhap/core/memory_limit.h"
@@ -35,6 +36,10 @@ struct FileCloser {
 struct Decoded {
   cv::Mat image;
   std::string error;  // non-empty on failure
+  // The row pointers libpng fills. Here, not a local of decode(): a local changed after the
+  // setjmp has an indeterminate value after the longjmp (C 7.13.2.1), so an error in the pixel
+  // data would leak it.
+  std::vector<png_bytep> rows;
 };
 
 // The classic API, with the transforms that give OpenCV's IMREAD_UNCHANGED / IMREAD_COLOR layout
@@ -49,10 +54,9 @@ void decode(FILE* file, ImageChannels channels, Decoded* out) {
     return;
   }
   png_infop info = png_create_info_struct(png);
-  png_bytep* rows = nullptr;
   if (!info || setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    delete[] rows;
+    out->rows = {};
     out->image.release();
     out->error = sink.message;
     return;
@@ -92,16 +96,16 @@ void decode(FILE* file, ImageChannels channels, Decoded* out) {
     png_longjmp(png, 1);
   }
   out->image.create(static_cast<int>(height), static_cast<int>(width), CV_MAKETYPE(depth, n));
-  rows = new png_bytep[height];
-  for (png_uint_32 r = 0; r < height; ++r) rows[r] = out->image.ptr(static_cast<int>(r));
+  out->rows.resize(height);
+  for (png_uint_32 r = 0; r < height; ++r) out->rows[r] = out->image.ptr(static_cast<int>(r));
   if (row_bytes > out->image.step[0]) {
     std::snprintf(sink.message, sizeof sink.message, "unexpected row size");
     png_longjmp(png, 1);
   }
-  png_read_image(png, rows);
+  png_read_image(png, out->rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
-  delete[] rows;
+  out->rows = {};
 }
 
 }  // namespace

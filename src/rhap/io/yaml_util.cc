@@ -24,6 +24,9 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
 
 void YamlReader::check_keys(const YAML::Node& node,
                             std::initializer_list<const char*> allowed) const {
+  // A missing section (`benchmark:` without `setup:`) is an invalid node, on which even IsMap()
+  // throws.
+  if (!node.IsDefined()) fail("", "missing; expected a map of keys");
   if (!node.IsMap()) fail("", "expected a map of keys");
   std::vector<std::string> seen;
   for (const auto& kv : node) {

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -88,9 +90,72 @@ using detail::to_pose;
 
 // ---- URDF: the kinematic tree ----
 
+// Throws when the <joint> elements of the URDF text close a loop (a link that is its own
+// ancestor). urdfdom links a loop's links into a shared_ptr cycle as it builds the tree, and when
+// it then fails on something else (a missing link, no root) it drops that half-built model,
+// which is never freed; so loops are refused before urdfdom sees them. Text that is not XML is
+// left to urdfdom's message. Depth first from the links that are no joint's child, in name
+// order, children in joint-name order (as walk_tree), then from any link left (a loop with no
+// root).
+void check_no_joint_loop(const std::string& urdf_xml, const std::string& urdf_where) {
+  TiXmlDocument doc;
+  doc.Parse(urdf_xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;
+  std::map<std::string, std::map<std::string, std::string>> children;  // link → joint → child
+  std::set<std::string> is_child;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* p = j->FirstChildElement("parent");
+    const TiXmlElement* c = j->FirstChildElement("child");
+    const char* name = j->Attribute("name");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (!name || !parent || !child) continue;  // urdfdom names what is missing
+    children[parent].emplace(name, child);
+    children[child];
+    is_child.insert(child);
+  }
+  std::vector<std::string> starts;
+  for (const auto& [link, _] : children)
+    if (!is_child.count(link)) starts.push_back(link);
+  for (const auto& [link, _] : children)
+    if (is_child.count(link)) starts.push_back(link);
+  enum class State { kNew, kOnPath, kDone };
+  std::map<std::string, State> state;
+  for (const std::string& start : starts) {
+    if (state[start] != State::kNew) continue;
+    // (link, the next of its children to visit)
+    using Iter = std::map<std::string, std::string>::const_iterator;
+    std::vector<std::pair<std::string, Iter>> path = {{start, children[start].cbegin()}};
+    state[start] = State::kOnPath;
+    while (!path.empty()) {
+      auto& [link, next] = path.back();
+      if (next == children[link].cend()) {
+        state[link] = State::kDone;
+        path.pop_back();
+        continue;
+      }
+      const std::string joint = next->first, child = next->second;
+      ++next;
+      State& s = state[child];
+      if (s == State::kOnPath) {
+        throw Error(urdf_where + ": link '" + child +
+                    "' is reached a second time (through joint '" + joint +
+                    "'): the joints close a kinematic loop; a URDF must be a tree");
+      }
+      if (s == State::kNew) {
+        s = State::kOnPath;
+        path.push_back({child, children[child].cbegin()});
+      }
+    }
+  }
+}
+
 // The parsed URDF model; throws naming `urdf_where` when urdfdom cannot read it.
 urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml,
                                                const std::string& urdf_where) {
+  check_no_joint_loop(urdf_xml, urdf_where);
   urdf::ModelInterfaceSharedPtr model;
   try {
     model = urdf::parseURDF(urdf_xml);
