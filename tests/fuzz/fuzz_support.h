@@ -1,9 +1,9 @@
 #pragma once
-// Shared pieces of the libFuzzer harnesses (tests/fuzz/README.md): the readers take paths, so
-// each input is written to files in one private temporary folder per process; inputs that stand
-// for several files are split at kFileBreak. Bad input must end as rhap::Error (the CLI's exit 2);
-// anything else escaping a reader — another exception, a crash, a sanitizer report, a hang — is
-// a finding.
+// Shared pieces of the libFuzzer harnesses (docs/reliability.md, "Fuzzing"): the readers take
+// paths, so each input is written to files in one private temporary folder per process; inputs that
+// stand for several files are split at kFileBreak. Bad input must end as rhap::Error (the CLI's
+// exit 2); anything else escaping a reader — another exception, a crash, a sanitizer report, a hang
+// — is a finding.
 #include <sys/time.h>
 #include <unistd.h>
 

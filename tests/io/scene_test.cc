@@ -7,6 +7,9 @@
 
 #include "rhap/core/error.h"
 #include "rhap/grid/occupancy.h"
+#include "rhap/io/scenario.h"
+#include "rhap/io/yaml_util.h"
+#include "support/error_text.h"
 
 namespace rhap::io {
 namespace {
@@ -96,6 +99,15 @@ TEST(Scene, WallsAndExtrudedRosMap) {
   EXPECT_EQ(occ.at(g.index_of(Vec3(2.0, 2.0, 0.25))), 1);
   EXPECT_EQ(occ.at(g.index_of(Vec3(2.0, 2.0, 0.75))), 0);
   EXPECT_EQ(occ.at(g.index_of(Vec3(2.0, 2.3, 0.25))), 0);
+}
+
+// Found by fuzzing: a scene file name longer than the system allows was an internal error
+// (std::filesystem's exception, exit 1), not a message naming the key.
+TEST(Scenario, ASceneNameTooLongIsNamed) {
+  const std::string name(300, 'x');
+  const std::string p = write_temp("long_scene.yaml", "scene: " + name + ".yaml\n");
+  EXPECT_ERROR_HAS(read_scenario(p), "long_scene.yaml: scene: file ");
+  EXPECT_ERROR_HAS(YamlReader::load_file(name + ".yaml"), "cannot be looked up");
 }
 
 }  // namespace

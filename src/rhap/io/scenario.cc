@@ -37,8 +37,11 @@ Scenario read_scenario(const std::string& path) {
   s.name = root["name"] ? r.text(root, "name") : std::filesystem::path(path).stem().string();
   std::filesystem::path scene_path(r.text(root, "scene"));
   if (scene_path.is_relative()) scene_path = std::filesystem::path(path).parent_path() / scene_path;
-  if (!std::filesystem::exists(scene_path))
-    r.fail("scene", "file " + scene_path.string() + " not found");
+  std::error_code ec;  // e.g. a name longer than the system allows
+  if (!std::filesystem::exists(scene_path, ec)) {
+    r.fail("scene", "file " + scene_path.string() +
+                        (ec ? " cannot be looked up (" + ec.message() + ")" : " not found"));
+  }
   s.scene = read_scene(scene_path.string());
   check(s.scene.dimensions == 3, path, "scene: the simulator needs a 3-D scene");
   // Extra solids: read them through a scene of the same geometry (one syntax for both files).

@@ -9,7 +9,10 @@
 namespace rhap::io {
 
 YAML::Node YamlReader::load_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": file not found");
+  std::error_code ec;  // e.g. a name longer than the system allows
+  if (!std::filesystem::exists(path, ec)) {
+    throw Error(path + (ec ? ": cannot be looked up (" + ec.message() + ")" : ": file not found"));
+  }
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
