@@ -110,5 +110,12 @@ TEST(Scenario, ASceneNameTooLongIsNamed) {
   EXPECT_ERROR_HAS(YamlReader::load_file(name + ".yaml"), "cannot be looked up");
 }
 
+// Found by fuzzing: `scene: !tag` (an empty name, so the scenario's folder) made yaml-cpp read a
+// folder, an internal error (std::ios_base::failure, exit 1).
+TEST(Scenario, ASceneThatIsAFolderIsNamed) {
+  const std::string p = write_temp("folder_scene.yaml", "scene: !scene.yaml\n");
+  EXPECT_ERROR_HAS(read_scenario(p), "is a folder, not a YAML file");
+}
+
 }  // namespace
 }  // namespace rhap::io

@@ -13,6 +13,8 @@ YAML::Node YamlReader::load_file(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) {
     throw Error(path + (ec ? ": cannot be looked up (" + ec.message() + ")" : ": file not found"));
   }
+  // yaml-cpp would read a folder as a stream and fail with std::ios_base::failure.
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
