@@ -9,7 +9,12 @@
 namespace rhap::io {
 
 YAML::Node YamlReader::load_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": file not found");
+  std::error_code ec;  // e.g. a name longer than the system allows
+  if (!std::filesystem::exists(path, ec)) {
+    throw Error(path + (ec ? ": cannot be looked up (" + ec.message() + ")" : ": file not found"));
+  }
+  // yaml-cpp would read a folder as a stream and fail with std::ios_base::failure.
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
@@ -24,6 +29,9 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
 
 void YamlReader::check_keys(const YAML::Node& node,
                             std::initializer_list<const char*> allowed) const {
+  // A missing section (`benchmark:` without `setup:`) is an invalid node, on which even IsMap()
+  // throws.
+  if (!node.IsDefined()) fail("", "missing; expected a map of keys");
   if (!node.IsMap()) fail("", "expected a map of keys");
   std::vector<std::string> seen;
   for (const auto& kv : node) {
