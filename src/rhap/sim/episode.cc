@@ -331,6 +331,28 @@ void check_start_free(const io::Scenario& sc, const robot::RobotModel& robot,
   }
 }
 
+// The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor; the
+// robot's start checked free in it.
+struct StaticWorld {
+  grid::OccupancyGrid3 occupancy;
+  std::shared_ptr<distance::GridDistanceField3> static_field;
+  grid::Grid<float, 2> floor_sdf;
+  std::shared_ptr<distance::GridDistanceField2> floor_field;
+  std::shared_ptr<robot::MobileManipulator> robot;
+};
+
+StaticWorld static_world(const io::Scenario& sc) {
+  StaticWorld w{io::rasterise3(sc.scene), nullptr, {}, nullptr, nullptr};
+  w.static_field = std::make_shared<distance::GridDistanceField3>(
+      distance::GridDistanceField3::from_occupancy(w.occupancy));
+  w.floor_sdf = distance::signed_distance(grid::collapse_height_band(w.occupancy));
+  w.floor_field =
+      std::make_shared<distance::GridDistanceField2>(w.floor_sdf, distance::Outside::kFree);
+  w.robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  check_start_free(sc, *w.robot, *w.static_field);
+  return w;
+}
+
 // What walkers keep clear of: every body sphere, or a disc around the base.
 std::vector<Disc> footprint(const robot::RobotModel& robot, const VecX& q, const EpisodeParams& ep,
                             std::vector<Vec3>* centres) {
@@ -509,18 +531,14 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   result.seed = seed;
   std::mt19937_64 rng(seed * 7919 + 17);
 
-  // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor.
-  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
-  auto static_field = std::make_shared<distance::GridDistanceField3>(
-      distance::GridDistanceField3::from_occupancy(occ));
-  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
-  auto floor_field =
-      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
-  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
+  const StaticWorld world = static_world(sc);
+  const grid::OccupancyGrid3& occ = world.occupancy;
+  const auto& static_field = world.static_field;
+  const auto& floor_sdf = world.floor_sdf;
+  const auto& floor_field = world.floor_field;
+  const auto& robot = world.robot;
 
   std::unique_ptr<WalkerWorld> walkers = make_walkers(sc, ep, seed, floor_sdf, rng);
-
-  check_start_free(sc, *robot, *static_field);
   std::vector<Vec3> centres;
 
   const pipeline::PipelineParams pp = pipeline_params(mode, ep);
@@ -666,14 +684,12 @@ SoakReport run_soak(const io::Scenario& sc, const SoakParams& params, const Epis
   check(goals.size() >= static_cast<size_t>(params.people), sc.file,
         "the soak run needs a goal per person to start at");
 
-  const grid::OccupancyGrid3 occ = io::rasterise3(sc.scene);
-  auto static_field = std::make_shared<distance::GridDistanceField3>(
-      distance::GridDistanceField3::from_occupancy(occ));
-  const grid::Grid<float, 2> floor_sdf = distance::signed_distance(grid::collapse_height_band(occ));
-  auto floor_field =
-      std::make_shared<distance::GridDistanceField2>(floor_sdf, distance::Outside::kFree);
-  auto robot = std::make_shared<robot::MobileManipulator>(robot::hsr());
-  check_start_free(sc, *robot, *static_field);
+  const StaticWorld world = static_world(sc);
+  const grid::OccupancyGrid3& occ = world.occupancy;
+  const auto& static_field = world.static_field;
+  const auto& floor_sdf = world.floor_sdf;
+  const auto& floor_field = world.floor_field;
+  const auto& robot = world.robot;
 
   // People: each starts at its own goal and walks to random other goals forever.
   std::unique_ptr<WalkerWorld> walkers;
