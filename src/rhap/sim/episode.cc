@@ -331,6 +331,24 @@ void check_start_free(const io::Scenario& sc, const robot::RobotModel& robot,
   }
 }
 
+// The people present now: positions, velocities and (id, position) as perception would see them.
+struct PeopleNow {
+  std::vector<Vec2> positions_m, velocities_mps;
+  std::vector<std::pair<int, Vec2>> seen;
+};
+
+PeopleNow people_now(const WalkerWorld* walkers) {
+  PeopleNow now;
+  if (!walkers) return now;
+  for (const WalkerState& w : walkers->walkers())
+    if (w.present()) {
+      now.positions_m.push_back(w.position_m);
+      now.velocities_mps.push_back(w.velocity_mps);
+      now.seen.push_back({w.id, w.position_m});
+    }
+  return now;
+}
+
 // The world: 3-D static field for the robot, 2-D floor field for walkers and the predictor; the
 // robot's start checked free in it.
 struct StaticWorld {
@@ -571,17 +589,10 @@ EpisodeResult run_episode(const io::Scenario& sc, pipeline::PredictionMode mode,
   for (int step = 0; step <= steps; ++step) {
     const double t = step * ep.control_dt_s;
     // People and what perception reports about them.
-    std::vector<Vec2> people, people_v;
-    std::vector<std::pair<int, Vec2>> seen_now;
-    if (walkers) {
-      for (const WalkerState& w : walkers->walkers())
-        if (w.present()) {
-          people.push_back(w.position_m);
-          people_v.push_back(w.velocity_mps);
-          seen_now.push_back({w.id, w.position_m});
-        }
-    }
-    positions.add(t, std::move(seen_now));
+    const PeopleNow now = people_now(walkers.get());
+    const std::vector<Vec2>& people = now.positions_m;
+    const std::vector<Vec2>& people_v = now.velocities_mps;
+    positions.add(t, now.seen);
     if (rgbd) {
       if (t >= camera->next_frame_s - 1e-9)
         camera->frame(t, q, walkers.get(), ep, seed, occ, *static_field, pipe, m);
@@ -786,16 +797,10 @@ SoakReport run_soak(const io::Scenario& sc, const SoakParams& params, const Epis
       report.rss_middle_bytes = resident_memory_bytes();
       middle_taken = true;
     }
-    std::vector<Vec2> people, people_v;
-    std::vector<std::pair<int, Vec2>> seen_now;
-    if (walkers)
-      for (const WalkerState& w : walkers->walkers())
-        if (w.present()) {
-          people.push_back(w.position_m);
-          people_v.push_back(w.velocity_mps);
-          seen_now.push_back({w.id, w.position_m});
-        }
-    positions.add(t, std::move(seen_now));
+    const PeopleNow now = people_now(walkers.get());
+    const std::vector<Vec2>& people = now.positions_m;
+    const std::vector<Vec2>& people_v = now.velocities_mps;
+    positions.add(t, now.seen);
     bool held = false;  // an exception this step: the robot holds still
     try {
       if (rgbd) {
