@@ -43,7 +43,7 @@ nlohmann::json without_timing(nlohmann::json j) {
   return j;
 }
 
-// The table without its last column (cycle ms median / p99).
+// The table without its last column (cycle ms median / p99) and without trailing spaces.
 std::string without_timing_column(const std::string& table) {
   std::string out;
   size_t a = 0;
@@ -54,6 +54,8 @@ std::string without_timing_column(const std::string& table) {
     const size_t slash = line.rfind(" / ");
     if (slash != std::string::npos && line.find("oracle") != std::string::npos)
       line = line.substr(0, line.rfind("  ", slash - 1));
+    // The column's width follows the widest timing figure: padding is not compared.
+    line.erase(line.find_last_not_of(' ') + 1);
     out += line + "\n";
     a = b + 1;
   }
