@@ -94,7 +94,7 @@ demo: cli
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# ASan + UBSan over the unit tests (run by hand, not in CI): the library and the unit-test
+# ASan + UBSan over the unit tests (CI runs it after `make test`): the library and the unit-test
 # binary only (no CLI, benchmarks or Python module), at -O1 -g1 so that the second build stays
 # cheap. Any sanitizer report stops the run and fails it (-fno-sanitize-recover, halt_on_error).
 # Skipped, because under the sanitizers each takes minutes and `make test` runs them: the rendered
